@@ -1,0 +1,13 @@
+# Benchmarks: built on demand (`cmake --build build --target bench`), never part of the tests.
+find_package(benchmark QUIET)
+add_custom_target(bench)
+if(benchmark_FOUND)
+  file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
+  foreach(source IN LISTS bench_sources)
+    get_filename_component(name ${source} NAME_WE)
+    add_executable(${name} EXCLUDE_FROM_ALL ${source})
+    target_link_libraries(${name} PRIVATE ballmouse_emulator ballmouse_protocol benchmark::benchmark)
+    set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+    add_dependencies(bench ${name})
+  endforeach()
+endif()

@@ -1,0 +1,17 @@
+# Builds the AVR side (firmware/) with its own toolchain into build/firmware, as part of `all`.
+include(ExternalProject)
+
+find_program(AVR_GXX avr-g++)
+if(NOT AVR_GXX)
+  message(FATAL_ERROR "avr-g++ not found: run scripts/setup.sh (Debian gcc-avr, avr-libc), "
+                      "or configure with -DBALLMOUSE_FIRMWARE=OFF")
+endif()
+
+ExternalProject_Add(firmware
+  SOURCE_DIR ${PROJECT_SOURCE_DIR}/firmware
+  BINARY_DIR ${CMAKE_BINARY_DIR}/firmware
+  CMAKE_ARGS -DCMAKE_TOOLCHAIN_FILE=${PROJECT_SOURCE_DIR}/cmake/avr-toolchain.cmake
+             -DCMAKE_BUILD_TYPE=MinSizeRel
+  INSTALL_COMMAND ""
+  BUILD_ALWAYS ON
+  USES_TERMINAL_BUILD ON)

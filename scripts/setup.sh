@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package ballmouse needs to build, run and test. Safe to re-run:
+# when everything is already installed it does nothing.
+set -euo pipefail
+
+packages=(
+  # toolchain and build
+  cmake ninja-build pkg-config g++ clang libclang-rt-14-dev clang-format python3
+  # host libraries
+  nlohmann-json3-dev libcli11-dev libopenmesh-dev libglm-dev
+  # tests and benchmarks
+  libgtest-dev libbenchmark-dev spacenavd libspnav-dev
+  # firmware
+  gcc-avr avr-libc binutils-avr
+)
+
+missing=()
+for package in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" ||
+    missing+=("$package")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  exit 0
+fi
+
+sudo=()
+if [ "$(id -u)" -ne 0 ]; then
+  sudo=(sudo)
+fi
+echo "setup: installing ${missing[*]}"
+"${sudo[@]}" apt-get update -qq
+DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq --no-install-recommends \
+  "${missing[@]}"
