@@ -1,0 +1,12 @@
+// Each `ballmouse` subcommand registers itself on the application; its callback stores the
+// process exit status in exit_code.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace ballmouse {
+
+void add_decode_command(CLI::App& app, int& exit_code);
+void add_emulate_command(CLI::App& app, int& exit_code);
+
+}  // namespace ballmouse

@@ -1,0 +1,25 @@
+# Tests against real peers: spacenavd on the emulator's pty, and the ballmouse tool itself.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+
+add_test(NAME tools.decode_cli
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/decode_cli_test.py
+                 $<TARGET_FILE:ballmouse>)
+set_tests_properties(tools.decode_cli PROPERTIES LABELS tools)
+
+if(NOT BALLMOUSE_SYSTEM_TESTS)
+  return()
+endif()
+
+find_library(SPNAV_LIBRARY spnav REQUIRED)
+find_path(SPNAV_INCLUDE_DIR spnav.h REQUIRED)
+add_executable(spnav_client spnav_client.cpp)
+target_include_directories(spnav_client PRIVATE ${SPNAV_INCLUDE_DIR})
+# libspnav 1.0 uses sqrt and sincos without linking libm (host-notes.md 6.4).
+target_link_libraries(spnav_client PRIVATE ${SPNAV_LIBRARY} m)
+set_target_properties(spnav_client PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+
+add_test(NAME system.spacenavd_differential
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/spacenavd_differential.py
+                 --ballmouse $<TARGET_FILE:ballmouse> --client $<TARGET_FILE:spnav_client>
+                 --workdir ${CMAKE_CURRENT_BINARY_DIR}/spacenavd)
+set_tests_properties(system.spacenavd_differential PROPERTIES LABELS system TIMEOUT 120)

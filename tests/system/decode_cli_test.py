@@ -1,0 +1,73 @@
+#!/usr/bin/env python3
+"""`ballmouse decode` as a user runs it: bytes in, exact JSON lines out, and clear failures."""
+import json
+import subprocess
+import sys
+import tempfile
+
+BALLMOUSE = sys.argv[1]
+failures = []
+
+
+def decode(data, *options):
+    return subprocess.run([BALLMOUSE, "decode", *options, "-"], input=data,
+                          capture_output=True)
+
+
+def expect_events(name, data, expected, *options):
+    result = decode(data, *options)
+    got = [json.loads(line) for line in result.stdout.decode().splitlines()]
+    if result.returncode != 0 or got != expected:
+        failures.append(f"{name}: exit {result.returncode}\n  expected {expected}\n  got      {got}"
+                        f"\n  stderr {result.stderr.decode()}")
+
+
+def magellan_nibbles(value):
+    # serial-protocols.md 2.2 and 2.4: four nibble characters, high first, of value + 32768.
+    table = "0AB3D56GH9:K<MN?"
+    word = value + 32768
+    return "".join(table[(word >> shift) & 0xF] for shift in (12, 8, 4, 0))
+
+
+# serial-protocols.md / host-notes.md 6.3: a D packet with period 0x0010.
+spaceball_d = bytes.fromhex("44 0010 0064 ff38 012c 0028 ffce 003c 0d")
+motion = {"type": "motion", "axes": [100, -200, 300, 40, -50, 60],
+          "raw": [100, -200, 300, 40, -50, 60], "period": 16}
+expect_events("spaceball D", spaceball_d, [motion], "--protocol", "spaceball")
+expect_events("spaceball D, auto", spaceball_d, [motion])
+
+# A first `.` packet: the model becomes 4000FLX, left-handed (orientation bit clear), button 1.
+expect_events("4000 button", b".@A\r", [
+    {"type": "device", "family": "spaceball", "model": "4000FLX", "lefty": True},
+    {"type": "buttons", "mask": 1}], "--protocol", "spaceball")
+
+# Magellan standard d: canonical Z and C are the negated wire Z and C.
+values = [100, -200, 300, 40, -50, 60]
+magellan_d = ("d" + "".join(magellan_nibbles(v) for v in values) + "\r").encode()
+expect_events("magellan d, auto", magellan_d, [
+    {"type": "motion", "axes": [100, -200, -300, 40, -50, -60], "raw": values}])
+
+# A bad escape is one error event, and the next packet decodes normally.
+expect_events("bad escape then D", b"K@^x\r" + spaceball_d,
+              [{"type": "error", "what": "bad escape", "header": "K"}, motion],
+              "--protocol", "spaceball")
+
+result = subprocess.run([BALLMOUSE, "decode", "/nonexistent/stream.bin"], capture_output=True)
+if result.returncode == 0 or b"/nonexistent/stream.bin" not in result.stderr:
+    failures.append(f"unreadable file: exit {result.returncode}, stderr {result.stderr!r}")
+
+result = subprocess.run([BALLMOUSE, "decode", "--protocol", "serial", "-"], input=b"",
+                        capture_output=True)
+if result.returncode == 0 or not result.stderr:
+    failures.append(f"bad --protocol: exit {result.returncode}, stderr {result.stderr!r}")
+
+with tempfile.NamedTemporaryFile() as empty:
+    result = subprocess.run([BALLMOUSE, "decode", empty.name], capture_output=True)
+    if result.returncode != 0 or result.stdout:
+        failures.append(f"empty file: exit {result.returncode}, stdout {result.stdout!r}")
+
+for failure in failures:
+    print("FAIL:", failure, file=sys.stderr)
+checks = 8
+print(f"{checks - len(failures)} passed, {len(failures)} failed")
+sys.exit(1 if failures else 0)
