@@ -6,3 +6,7 @@ add_library(ballmouse_protocol STATIC ${BALLMOUSE_PROTOCOL_SOURCES})
 target_include_directories(ballmouse_protocol PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 set_target_properties(ballmouse_protocol PROPERTIES CXX_STANDARD 14 CXX_EXTENSIONS OFF)
 target_compile_options(ballmouse_protocol PRIVATE -fno-exceptions -fno-rtti)
+if(BALLMOUSE_FUZZ)
+  # Coverage feedback for the fuzz targets reaches into the decoders themselves.
+  target_compile_options(ballmouse_protocol PRIVATE -fsanitize=fuzzer-no-link)
+endif()
