@@ -8,10 +8,11 @@ packages=(
   cmake ninja-build pkg-config g++ clang libclang-rt-14-dev clang-format python3
   # host libraries
   nlohmann-json3-dev libcli11-dev libopenmesh-dev libglm-dev
+  libhidapi-dev libusb-1.0-0-dev libserialport-dev
   # tests and benchmarks
   libgtest-dev libbenchmark-dev spacenavd libspnav-dev
   # firmware
-  gcc-avr avr-libc binutils-avr
+  gcc-avr avr-libc binutils-avr simavr libsimavr-dev libelf-dev
 )
 
 missing=()

@@ -1,0 +1,20 @@
+# Input sources (one file per backend) behind host/input/source.h, and the shared input mapping.
+pkg_check_modules(HIDAPI REQUIRED IMPORTED_TARGET GLOBAL hidapi-hidraw)
+pkg_check_modules(LIBUSB REQUIRED IMPORTED_TARGET libusb-1.0)
+pkg_check_modules(LIBSERIALPORT REQUIRED IMPORTED_TARGET libserialport)
+find_library(SPNAV_LIBRARY spnav REQUIRED)
+find_path(SPNAV_INCLUDE_DIR spnav.h REQUIRED)
+
+file(GLOB BALLMOUSE_INPUT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(NOT BALLMOUSE_INPUT_SOURCES)
+  return()
+endif()
+add_library(ballmouse_input STATIC ${BALLMOUSE_INPUT_SOURCES})
+target_include_directories(ballmouse_input PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${SPNAV_INCLUDE_DIR})
+# hidapi is linked by the programs, not here, so tests can put the simulated bridge's
+# test-only hidapi in its place (tests/firmware).
+target_include_directories(ballmouse_input PUBLIC ${HIDAPI_INCLUDE_DIRS})
+# libspnav 1.0 uses sqrt and sincos without linking libm (host-notes.md 6.4).
+target_link_libraries(ballmouse_input
+  PUBLIC ballmouse_protocol nlohmann_json::nlohmann_json
+  PRIVATE PkgConfig::LIBUSB PkgConfig::LIBSERIALPORT ${SPNAV_LIBRARY} m)
