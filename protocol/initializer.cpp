@@ -73,6 +73,7 @@ size_t Initializer::next_command(uint8_t* out, size_t capacity) {
 }
 
 size_t Initializer::next(uint32_t now_ms, uint8_t* out, size_t capacity) {
+  if (capacity < kMaxCommandLength) return 0;
   switch (state_) {
     case State::idle:
       return 0;

@@ -21,8 +21,12 @@ class Initializer {
   void start(Family family, bool compressed, bool after_reset_banner, uint32_t now_ms);
   void on_event(const Event& event, uint32_t now_ms);
   // Writes the next command due at `now_ms` into out and returns its length; 0 when nothing is
-  // due (or the buffer is too small for the command).
+  // due. A buffer smaller than kMaxCommandLength gets nothing, and nothing is skipped.
   size_t next(uint32_t now_ms, uint8_t* out, size_t capacity);
+
+  // No command may be longer: a Spaceball takes at most 15 characters before the CR
+  // (serial-protocols.md 1.1), and every other family's commands are shorter.
+  static constexpr size_t kMaxCommandLength = 16;
 
   bool initialised() const { return state_ == State::streaming; }
   Model model() const { return model_; }
