@@ -16,14 +16,17 @@ std::string device_stream(const char* model, bool held_motion) {
   auto device = emulator::make_device(model);
   std::vector<emulator::ScriptStep> script;
   if (held_motion) {
-    // Every axis off-centre for a minute: the stream is motion packets after the init.
-    emulator::ScriptStep hold;
-    hold.at = 5 * emulator::kSecond;
-    hold.raw = std::array<std::int16_t, kAxisCount>{120, -130, 140, -150, 160, -170};
-    script.push_back(hold);
-    emulator::ScriptStep end = hold;
-    end.at = 65 * emulator::kSecond;
-    script.push_back(end);
+    // Every axis off-centre and changing every 10 ms for a minute, so the device sends motion
+    // packets as fast as its pulse allows: the stream is nearly all motion after the init.
+    for (int step = 0; step < 6000; ++step) {
+      emulator::ScriptStep moving;
+      moving.at = 5 * emulator::kSecond + step * 10 * emulator::kMillisecond;
+      const auto value = static_cast<std::int16_t>(100 + step % 50);
+      moving.raw = std::array<std::int16_t, kAxisCount>{value, static_cast<std::int16_t>(-value),
+                                                        value, static_cast<std::int16_t>(-value),
+                                                        value, static_cast<std::int16_t>(-value)};
+      script.push_back(moving);
+    }
   }
   emulator::Player player(*device, script);
   const bool compressed = std::string(model) == "magellan-turbo";
