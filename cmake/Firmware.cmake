@@ -7,11 +7,14 @@ if(NOT AVR_GXX)
                       "or configure with -DBALLMOUSE_FIRMWARE=OFF")
 endif()
 
+set(BALLMOUSE_BOARD pro_micro CACHE STRING "Board the bridge firmware is built for: pro_micro, leonardo or teensy2")
+
 ExternalProject_Add(firmware
   SOURCE_DIR ${PROJECT_SOURCE_DIR}/firmware
   BINARY_DIR ${CMAKE_BINARY_DIR}/firmware
   CMAKE_ARGS -DCMAKE_TOOLCHAIN_FILE=${PROJECT_SOURCE_DIR}/cmake/avr-toolchain.cmake
              -DCMAKE_BUILD_TYPE=MinSizeRel
+             -DBALLMOUSE_BOARD=${BALLMOUSE_BOARD}
   INSTALL_COMMAND ""
   BUILD_ALWAYS ON
   USES_TERMINAL_BUILD ON)
