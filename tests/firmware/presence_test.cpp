@@ -1,0 +1,189 @@
+// Finding the device and keeping it (issue 3, "Detection and upkeep"): detection at power-up, a
+// device that powers up later, a device that only presses buttons or stays at rest, and the
+// 4000's mode refresh.
+#include <gtest/gtest.h>
+
+#include "protocol/magellan_commands.h"
+#include "protocol/spaceball_commands.h"
+#include "protocol/spaceorb_commands.h"
+#include "tests/firmware/bridge_test.h"
+#include "tests/firmware/harness/reference_reports.h"
+#include "tests/firmware/harness/report_checks.h"
+
+namespace ballmouse::sim {
+namespace {
+
+// Issue 3: a device that powers up after the bridge is initialised within 3 s of its banner.
+constexpr Cycles kInitialisedAfterBanner = milliseconds(3000);
+// Issue 3: a device counts as gone only after 3 s without a valid packet; the tests run well
+// past that.
+constexpr Cycles kQuietStretch = milliseconds(10000);
+
+// What the bridge sends only when it probes a device or starts its init from the top: a reset
+// or a probe (serial-protocols.md 8.4), a Magellan rezero (2.7), the SpaceOrb's init query (3.6).
+std::vector<std::string> restart_commands(Family family) {
+  switch (family) {
+    case Family::spaceball:
+      return {encoded(spaceball_encode_probe_reset),
+              encoded([](std::uint8_t* out, std::size_t capacity) {
+                return spaceball_encode_reset(Model::sb4000flx, out, capacity);
+              })};
+    case Family::magellan:
+      return {encoded(magellan_encode_version_query), encoded(magellan_encode_rezero)};
+    case Family::spaceorb:
+      return {encoded(spaceorb_encode_info_query)};
+    case Family::unknown:
+      break;
+  }
+  return {};
+}
+
+class PresenceTest : public BridgeWithDeviceTest {
+ protected:
+  void expect_no_restart(Cycles since) {
+    const std::string sent = bridge_.serial().sent_text(since);
+    for (const std::string& command : restart_commands(family())) {
+      EXPECT_EQ(sent.find(command), std::string::npos)
+          << "the bridge sent " << testing::PrintToString(command) << " to a device in use";
+    }
+    if (family() == Family::spaceorb) {
+      EXPECT_TRUE(bridge_.serial().dtr_asserted() && bridge_.serial().rts_asserted())
+          << "the SpaceOrb's power (DTR and RTS) was dropped";
+    }
+  }
+};
+
+TEST_P(PresenceTest, DetectsAndInitialisesTheDeviceAtPowerUp) {
+  ASSERT_NO_FATAL_FAILURE(start());
+  EXPECT_NEAR(bridge_.serial().baud(), 9600, 96) << "9600 baud within the UART's 1 % (UBRR 103)";
+  EXPECT_EQ(bridge_.serial().two_stop_bits(), family() == Family::magellan)
+      << "Magellan 8N2, the others 8N1 (serial-protocols.md 1.1, 2.1, 3.1)";
+}
+
+TEST_P(PresenceTest, ButtonOnlyTrafficKeepsTheDeviceCountedPresent) {
+  ASSERT_NO_FATAL_FAILURE(start());
+  const Cycles since = bridge_.board().now();
+  bridge_.serial().play(
+      button_session(GetParam(), 700 * emulator::kMillisecond,
+                     static_cast<emulator::Micros>(kQuietStretch / kCyclesPerMicrosecond)));
+  bridge_.run_for(kQuietStretch + milliseconds(500));
+  const Cycles until = bridge_.board().now();
+  expect_no_restart(since);
+
+  const BridgeSettings settings = default_bridge_settings();
+  const ExpectedReports expected = expected_reports(
+      family(), bridge_.serial().device_output(), bridge_.serial().device_output_times(), settings);
+  const ReportStreams streams = split_reports(bridge_.take_reports(), settings.personality);
+  const auto problems = check_buttons(expected, streams, since, until);
+  EXPECT_TRUE(problems.empty()) << testing::PrintToString(problems);
+  EXPECT_GE(streams.buttons.size(), 14u);
+  EXPECT_TRUE(streams.translation.empty() && streams.rotation.empty());
+}
+
+TEST_P(PresenceTest, ADeviceAtRestIsNeverResetOrSilenced) {
+  ASSERT_NO_FATAL_FAILURE(start());
+  const Cycles since = bridge_.board().now();
+  bridge_.run_for(kQuietStretch);
+  expect_no_restart(since);
+  EXPECT_TRUE(bridge_.take_reports().empty());
+
+  // Still there: the next button press comes through at once.
+  emulator::PhysicalState pressed;
+  pressed.buttons = 1;
+  bridge_.serial().set_state(pressed);
+  bridge_.run_for(milliseconds(100));
+  const ReportStreams streams =
+      split_reports(bridge_.take_reports(), default_bridge_settings().personality);
+  ASSERT_EQ(streams.buttons.size(), 1u);
+  EXPECT_NE(streams.buttons[0].usages, 0u);
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryModel, PresenceTest, testing::ValuesIn(kAllModels), model_test_name);
+
+// Devices that announce themselves when they power up (serial-protocols.md 1.5, 3.3).
+using LateDeviceTest = PresenceTest;
+
+TEST_P(LateDeviceTest, IsInitialisedWithinThreeSecondsOfItsBanner) {
+  bridge_.serial().power_off();
+  ASSERT_NO_FATAL_FAILURE(enumerate());
+  bridge_.run_for(milliseconds(6000));
+  const std::size_t bytes_before = bridge_.serial().device_output().size();
+  // The cap is held from the start: motion reports show the device initialised.
+  emulator::PhysicalState held;
+  held.raw = {
+      family() == Family::spaceball ? std::int16_t{3000} : std::int16_t{200}, 0, 0, 0, 0, 0};
+  bridge_.serial().set_state(held);
+  bridge_.serial().power_on();
+  ASSERT_TRUE(bridge_.board().run_until(
+      [&] { return bridge_.serial().device_output().size() > bytes_before; },
+      bridge_.board().now() + milliseconds(3000)))
+      << "the device sent no banner";
+  const Cycles banner = bridge_.serial().device_output_times()[bytes_before];
+  const bool moving = bridge_.board().run_until(
+      [&] {
+        for (const InputReport& report : bridge_.usb().reports()) {
+          if (report.bytes[0] == kTranslationReportId && report.bytes.size() == 7 &&
+              (report.bytes[1] | report.bytes[2]) != 0) {
+            return true;
+          }
+        }
+        return false;
+      },
+      banner + kInitialisedAfterBanner);
+  EXPECT_TRUE(moving) << "no motion report within 3 s of the banner at " << at_ms(banner);
+}
+
+INSTANTIATE_TEST_SUITE_P(BannerModels, LateDeviceTest,
+                         testing::Values("4000flx", "3003", "2003", "spaceorb"), model_test_name);
+
+// A Magellan sends nothing unasked: the bridge finds it at its next probe round, 1 s doubling
+// to 16 s apart (protocol/prober.h), plus the round itself.
+using LateMagellanTest = PresenceTest;
+
+TEST_P(LateMagellanTest, IsFoundByTheNextProbeRound) {
+  bridge_.serial().power_off();
+  ASSERT_NO_FATAL_FAILURE(enumerate());
+  bridge_.run_for(milliseconds(6000));
+  bridge_.serial().power_on();
+  EXPECT_TRUE(bridge_.wait_until_device_ready(bridge_.board().now() + milliseconds(24000)));
+}
+
+INSTANTIATE_TEST_SUITE_P(MagellanModels, LateMagellanTest,
+                         testing::Values("magellan", "magellan-turbo", "spaceball5000"),
+                         model_test_name);
+
+// serial-protocols.md 1.6 ([ARP]): a 4000 that reset by itself streams again only after `M`,
+// so the bridge sends it again after 5 s without motion data.
+using ModeRefreshTest = PresenceTest;
+
+TEST_P(ModeRefreshTest, The4000GetsItsModeCommandAgainAfterFiveSecondsWithoutMotion) {
+  ASSERT_NO_FATAL_FAILURE(start());
+  const ExpectedReports before =
+      expected_reports(family(), bridge_.serial().device_output(),
+                       bridge_.serial().device_output_times(), default_bridge_settings());
+  ASSERT_FALSE(before.motion.empty()) << "the 4000 sends a null D after M";
+  const Cycles last_motion = before.motion.back().at;
+  bridge_.run_for(milliseconds(7000));
+
+  const std::string mode = encoded([](std::uint8_t* out, std::size_t capacity) {
+    return spaceball_encode_ball_mode(Model::sb4000flx, true, out, capacity);
+  });
+  const auto& sent = bridge_.serial().sent_by_bridge();
+  Cycles sent_at = 0;
+  for (std::size_t i = 0; i + mode.size() <= sent.size() && sent_at == 0; ++i) {
+    bool match = sent[i].at > last_motion;
+    for (std::size_t j = 0; j < mode.size() && match; ++j)
+      match = sent[i + j].byte == mode[j];
+    if (match) sent_at = sent[i].at;
+  }
+  ASSERT_NE(sent_at, 0u) << "no `M` after the last motion packet at " << at_ms(last_motion);
+  // The bridge counts on its 1 ms clock, so the 5 s may end up to one tick early.
+  EXPECT_GE(sent_at + milliseconds(1), last_motion + milliseconds(5000));
+  EXPECT_LE(sent_at, last_motion + milliseconds(5200)) << "`M` at " << at_ms(sent_at);
+}
+
+INSTANTIATE_TEST_SUITE_P(Spaceball4000, ModeRefreshTest, testing::Values("4000flx"),
+                         model_test_name);
+
+}  // namespace
+}  // namespace ballmouse::sim
