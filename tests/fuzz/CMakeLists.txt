@@ -29,3 +29,11 @@ foreach(source IN LISTS fuzz_sources)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.cmake)
   set_tests_properties(fuzz.${name} PROPERTIES LABELS fuzz)
 endforeach()
+
+# The host's HID report-descriptor parser needs only the standard library and protocol/.
+if(TARGET fuzz_hid_descriptor_parser)
+  target_sources(fuzz_hid_descriptor_parser PRIVATE
+    ${PROJECT_SOURCE_DIR}/host/input/hid_descriptor_parser.cpp
+    ${PROJECT_SOURCE_DIR}/host/input/hid_layout.cpp
+    ${PROJECT_SOURCE_DIR}/host/input/hid_report_decoder.cpp)
+endif()
