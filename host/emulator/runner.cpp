@@ -40,7 +40,7 @@ void run_on_pty(Device& device, Player& player, PtyLink& pty, const PtyRunOption
   for (;;) {
     const Micros now = micros_since(start);
     if (options.duration && now >= *options.duration) return;
-    if (options.stop && options.stop->load()) return;
+    if (options.should_stop && options.should_stop()) return;
 
     pollfd fd{pty.master_fd(), static_cast<short>(POLLIN | (pending.empty() ? 0 : POLLOUT)), 0};
     poll(&fd, 1, 1);

@@ -2,7 +2,7 @@
 // host that initialises it the way the bridge and the host serial source do.
 #pragma once
 
-#include <atomic>
+#include <functional>
 #include <optional>
 #include <ostream>
 #include <string>
@@ -16,10 +16,10 @@ namespace ballmouse::emulator {
 struct PtyRunOptions {
   std::optional<Micros> duration;        // stop after this long; otherwise run until stopped
   std::ostream* device_bytes = nullptr;  // every byte the device sends, as sent
-  const std::atomic<bool>* stop = nullptr;
+  std::function<bool()> should_stop;     // polled every millisecond; true ends the run
 };
 
-// Powers the device on and serves it on the pty until the duration ends or *stop is set.
+// Powers the device on and serves it on the pty until the duration ends or should_stop() says so.
 void run_on_pty(Device& device, Player& player, PtyLink& pty, const PtyRunOptions& options);
 
 // Powers the device on at time 0 and runs it for `duration` of simulated time, in 1 ms steps,

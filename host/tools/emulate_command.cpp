@@ -1,7 +1,5 @@
 // `ballmouse emulate --model NAME [--script FILE] [--link PATH]`: a virtual serial 6-DOF device
 // on a new pseudo-terminal, for spacenavd, inputattach, our host or any serial program.
-#include <atomic>
-#include <csignal>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -12,6 +10,7 @@
 
 #include "commands.h"
 #include "host/emulator/runner.h"
+#include "stop_signal.h"
 
 namespace ballmouse {
 
@@ -25,21 +24,6 @@ struct EmulateOptions {
   std::string offline;
   std::optional<double> duration;
 };
-
-std::atomic<bool> stop_requested{false};
-
-void request_stop(int) {
-  stop_requested = true;
-}
-
-void install_stop_handlers() {
-  struct sigaction action {};
-  action.sa_handler = request_stop;
-  sigemptyset(&action.sa_mask);
-  sigaction(SIGINT, &action, nullptr);
-  sigaction(SIGTERM, &action, nullptr);
-  sigaction(SIGHUP, &action, nullptr);
-}
 
 std::vector<emulator::ScriptStep> load_script(const std::string& path, Family family) {
   if (path.empty()) return {};
@@ -104,7 +88,7 @@ int run_emulate(const EmulateOptions& options) {
     run_options.duration = static_cast<emulator::Micros>(*options.duration * emulator::kSecond);
   }
   run_options.device_bytes = record.is_open() ? &record : nullptr;
-  run_options.stop = &stop_requested;
+  run_options.should_stop = stop_requested;
   emulator::run_on_pty(*device, player, pty, run_options);
   return 0;
 }

@@ -11,6 +11,11 @@ int main(int argc, char** argv) {
   int exit_code = 0;
   ballmouse::add_decode_command(app, exit_code);
   ballmouse::add_emulate_command(app, exit_code);
+  ballmouse::add_hid_decode_command(app, exit_code);
+  ballmouse::add_devices_command(app, exit_code);
+  ballmouse::add_bridge_command(app, exit_code);
+  ballmouse::add_monitor_command(app, exit_code);
+  ballmouse::add_record_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {

@@ -1,0 +1,47 @@
+// The JSON form of an InputEvent, and the recording format built on it.
+//
+// One event is one object in the schema of `ballmouse decode` (host/tools/event_json.h), "type"
+// first:
+//   {"type":"motion","axes":[tx,ty,tz,rx,ry,rz]}          canonical frame, device units
+//   {"type":"buttons","mask":N}                           bit n-1 = button n
+//   {"type":"connected","device":"Spaceball 4000FLX on /dev/ttyS0","message":"initialised"}
+//   {"type":"disconnected","device":"...","message":"the port hung up (device unplugged?)"}
+//   {"type":"error","what":"cannot open /dev/ttyS0: ...","device":"..."}  (device when known)
+//
+// A recording (`ballmouse record`, replayed by `ballmouse monitor --replay`) is a text file of
+// such objects, one a line, each with "t" in front: the seconds since the recording started.
+//   {"t":0.0,"type":"connected","device":"Spaceball 4000FLX on /dev/ttyS0","message":"initialised"}
+//   {"t":1.25,"type":"motion","axes":[0,0,-120,0,0,0]}
+#pragma once
+
+#include <istream>
+#include <ostream>
+#include <stdexcept>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "host/input/source.h"
+
+namespace ballmouse::input {
+
+nlohmann::ordered_json input_event_to_json(const InputEvent& event);
+
+struct RecordedEvent {
+  Clock::duration offset{};  // since the recording started
+  InputEvent event;          // time is not set: a replay gives it
+};
+
+struct RecordingError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Writes one line for `event`, timed from `start`, and flushes, so a recording cut short by
+// Ctrl-C keeps every event before it.
+void write_recorded_event(std::ostream& out, const InputEvent& event, Clock::time_point start);
+
+// Throws RecordingError naming the line and what is wrong with it. Blank lines are skipped;
+// events come out in time order (stable for equal times).
+std::vector<RecordedEvent> read_recording(std::istream& in);
+
+}  // namespace ballmouse::input
