@@ -1,0 +1,40 @@
+#include "host/app/headless.h"
+
+#include <fstream>
+#include <iostream>
+
+#include "host/sculpt/replay_session.h"
+#include "host/sculpt/session.h"
+
+namespace ballmouse::sculpt {
+
+int run_headless(const HeadlessOptions& options) {
+  std::ifstream log(options.replay);
+  if (!log) {
+    std::cerr << "ballmouse-sculpt: cannot open session log '" << options.replay.string() << "'\n";
+    return 1;
+  }
+  Session session(options.replay.parent_path());
+  const ReplayResult replayed = replay_session(log, options.replay.string(), session, std::cerr);
+  if (!replayed.ok) {
+    std::cerr << "ballmouse-sculpt: " << replayed.error << '\n';
+    return 1;
+  }
+  if (options.save) {
+    SaveOptions save_options;
+    save_options.binary = !options.ascii;
+    // --save is relative to the working directory, like any command-line path.
+    const ApplyResult saved = session.save(std::filesystem::absolute(*options.save), save_options);
+    for (const std::string& notice : saved.notices)
+      std::cerr << "ballmouse-sculpt: " << notice << '\n';
+    if (saved.kind != ApplyResult::Kind::done) {
+      std::cerr << "ballmouse-sculpt: " << saved.message << '\n';
+      return 1;
+    }
+  }
+  std::cout << "replayed " << replayed.events << " events: " << session.mesh().n_vertices()
+            << " vertices, " << session.mesh().n_faces() << " faces\n";
+  return 0;
+}
+
+}  // namespace ballmouse::sculpt

@@ -1,0 +1,179 @@
+// The document and everything that acts on it: the mesh, the selection, the transformation
+// chain, the active tool and deformation, and the undo history. Every input, from the GUI or
+// from a log, arrives through apply() as a session event (session_event.h), so a replayed log
+// takes exactly the code path the live session took.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "host/sculpt/adjacency.h"
+#include "host/sculpt/apply_motion.h"
+#include "host/sculpt/cursor_ray.h"
+#include "host/sculpt/deformation.h"
+#include "host/sculpt/falloff.h"
+#include "host/sculpt/history.h"
+#include "host/sculpt/mesh.h"
+#include "host/sculpt/mirror_plane.h"
+#include "host/sculpt/save_mesh.h"
+#include "host/sculpt/selection.h"
+#include "host/sculpt/session_event.h"
+#include "host/sculpt/spatial_index.h"
+#include "host/sculpt/transform_chain.h"
+#include "host/sculpt/visibility.h"
+
+namespace ballmouse::sculpt {
+
+enum class Tool { navigate, create, select, deform, pivot };
+
+enum class SweepMode { add, remove, toggle };
+
+struct SweepSettings {
+  SweepMode mode = SweepMode::add;
+  bool visible_only = true;  // false: see-through, the back of the object is selected too
+  double radius = 12.0;      // cursor disc, pixels
+};
+
+// What a device button does when pressed (cmd bind-button).
+enum class ButtonAction {
+  none,
+  dominant_axis,
+  translation_lock,
+  rotation_lock,
+  reset_view,
+  commit,
+  undo,
+  redo,
+};
+
+struct ApplyResult {
+  enum class Kind {
+    done,
+    refused,  // a valid request the document cannot carry out now; nothing changed
+    failed,   // the event itself is wrong (bad arguments, unreadable file); a replay stops
+  };
+  Kind kind = Kind::done;
+  std::string message;               // why, when refused or failed
+  std::vector<std::string> notices;  // for the user: what was skipped, placement quality, ...
+};
+
+class Session {
+ public:
+  // Relative paths in load and save commands are resolved against base_directory (a replayed
+  // log's own directory, so that a log and its meshes travel together).
+  explicit Session(std::filesystem::path base_directory = {});
+
+  ApplyResult apply(const SessionEvent& event);
+
+  // Writes the mesh (format from the extension), committing a running deformation first.
+  ApplyResult save(const std::filesystem::path& path, const SaveOptions& options);
+
+  const Mesh& mesh() const { return mesh_; }
+  const MeshAdjacency& adjacency() const { return adjacency_; }
+  MeshArrays mesh_arrays() const { return to_mesh_arrays(mesh_, adjacency_); }
+  const Selection& selection() const { return selection_; }
+  Element element() const { return element_; }
+  const TransformChain& chain() const { return chain_; }
+  Tool tool() const { return tool_; }
+  Falloff falloff() const { return falloff_; }
+  const std::optional<MirrorPlane>& mirror() const { return mirror_; }
+  const MotionSettings& motion_settings() const { return motion_; }
+  const SweepSettings& sweep_settings() const { return sweep_settings_; }
+  const Deformation* deformation() const { return deformation_ ? &*deformation_ : nullptr; }
+  // Create tool: the reference line of the first click, drawn fixed in the model.
+  const std::optional<Ray>& first_ray() const { return first_ray_; }
+  const History& history() const { return history_; }
+  const glm::dvec2& cursor() const { return cursor_; }
+
+ private:
+  friend class SessionCommands;
+
+  struct Sweep {
+    SweepMode mode;
+    Element element;
+    ViewFrame last_frame;
+    glm::dvec2 last_cursor;
+    std::vector<uint8_t> touched;  // elements this sweep already decided
+    std::vector<uint32_t> flipped;
+  };
+  struct PivotDrag {
+    bool moved = false;
+  };
+
+  // Input events.
+  void on_motion(const MotionEvent& motion);
+  void on_buttons(const ButtonsEvent& buttons);
+  void on_mouse(const MouseEvent& mouse);
+  void on_press(const PressEvent& press);
+  void on_release(const ReleaseEvent& release);
+  void on_key(const KeyEvent& key);
+  void run_action(ButtonAction action);
+
+  // The document.
+  void new_document(const MeshArrays& arrays);
+  void replace_mesh(Mesh&& mesh, MeshAdjacency&& adjacency);
+  const SpatialIndex& index();
+  void record(UndoStep step);
+  void undo();
+  void redo();
+  void revert(Change& change);
+  void reapply(Change& change);
+  void apply_geometry(const GeometryChange& change, bool forward);
+  void flip_selection(const SelectionChange& change);
+  // Rebuilds the mesh with the diff applied (forward) or reverted; the refusal if the result
+  // would not be a valid mesh, with nothing changed.
+  std::string apply_topology(TopologyChange& change, bool forward);
+  void edit_topology(const std::string& label, MeshDiff diff);
+  void change_selection(const std::string& label, std::vector<SelectionChange> changes);
+
+  // Deformation.
+  std::vector<uint32_t> deformation_vertices() const;
+  void begin_deformation_at(uint32_t apex);
+  void restart_deformation();
+  void set_offset(const glm::dvec3& offset);
+  void commit_deformation();
+  void cancel_deformation();
+
+  // Tools.
+  void sweep_step();
+  void finish_sweep();
+  void create_vertex_click();
+  bool element_visible(Element element, uint32_t index, const ViewFrame& frame);
+
+  Mesh mesh_;
+  MeshAdjacency adjacency_;
+  SpatialIndex index_;
+  bool index_stale_ = false;
+  Selection selection_;
+  Element element_ = Element::vertex;
+  TransformChain chain_;
+  MotionSettings motion_;
+  SweepSettings sweep_settings_;
+  Tool tool_ = Tool::navigate;
+  Falloff falloff_ = Falloff::bell;
+  std::optional<MirrorPlane> mirror_;
+  std::array<ButtonAction, 16> button_actions_{};
+  uint16_t device_buttons_ = 0;
+  History history_;
+  std::filesystem::path base_directory_;
+
+  glm::dvec2 cursor_;
+  std::array<bool, 3> pressed_{};  // by MouseButton
+  std::optional<Sweep> sweep_;
+  std::optional<Deformation> deformation_;
+  std::vector<SelectionChange> deformation_selection_;  // the apex joining the selection
+  bool pinching_ = false;
+  std::optional<PivotDrag> pivot_drag_;
+  std::optional<Ray> first_ray_;
+
+  std::vector<std::string> notices_;  // collected during one apply()
+};
+
+std::string_view tool_name(Tool tool);
+std::optional<Tool> tool_from_name(std::string_view name);
+
+}  // namespace ballmouse::sculpt

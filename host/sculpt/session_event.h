@@ -1,0 +1,83 @@
+// The session log: every input reaches the core as one of these events, so that a session can
+// be recorded, replayed and scripted, and replay through the same code path reproduces the
+// result bit for bit. On disk each event is one JSON object per line: "ev" names it, "t"
+// (seconds) is optional and only recorded.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <variant>
+
+namespace ballmouse::sculpt {
+
+enum class MouseButton { left, right, middle };
+
+// {"ev":"viewport","w":1280,"h":720}
+struct ViewportEvent {
+  int width = 0;
+  int height = 0;
+};
+
+// {"ev":"motion","axes":[tx,ty,tz,rx,ry,rz]}: canonical frame, as from a device
+struct MotionEvent {
+  std::array<int16_t, 6> axes{};
+};
+
+// {"ev":"buttons","mask":N}: the device's buttons, bit 0 = button 1
+struct ButtonsEvent {
+  uint16_t mask = 0;
+};
+
+// {"ev":"mouse","x":640.0,"y":360.0}: window pixels, origin at the top-left
+struct MouseEvent {
+  double x = 0.0;
+  double y = 0.0;
+};
+
+// {"ev":"press","button":"left"}, {"ev":"release","button":"left"}
+struct PressEvent {
+  MouseButton button = MouseButton::left;
+};
+struct ReleaseEvent {
+  MouseButton button = MouseButton::left;
+};
+
+enum Modifier : uint8_t { kCtrl = 1, kShift = 2, kAlt = 4, kSuper = 8 };
+
+// {"ev":"key","key":"z","mods":["ctrl"]}
+struct KeyEvent {
+  std::string key;
+  uint8_t modifiers = 0;  // Modifier bits
+};
+
+// {"ev":"cmd","name":"...", ...}: every other field is an argument of the command, checked
+// when the command runs.
+struct CommandEvent {
+  std::string name;
+  nlohmann::json arguments = nlohmann::json::object();
+};
+
+struct SessionEvent {
+  std::optional<double> time;  // "t"
+  std::variant<ViewportEvent, MotionEvent, ButtonsEvent, MouseEvent, PressEvent, ReleaseEvent,
+               KeyEvent, CommandEvent>
+      input;
+};
+
+/// Parses one line of the log.
+///
+/// @param[in] line    one JSON object
+/// @param[out] event  the event
+/// @return what is wrong with the line, or empty
+std::string parse_session_event(std::string_view line, SessionEvent& event);
+
+/// The event as one line of the log (no line break), as the recorder writes it.
+std::string format_session_event(const SessionEvent& event);
+
+std::string_view mouse_button_name(MouseButton button);
+
+}  // namespace ballmouse::sculpt

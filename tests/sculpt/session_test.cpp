@@ -1,0 +1,223 @@
+// The session as a whole: commands and their argument errors, device buttons and keys, files
+// relative to the log, and undo memory that follows the edits rather than the mesh.
+#include "host/sculpt/session.h"
+
+#include <gtest/gtest.h>
+
+#include "tests/sculpt/sculpt_test_support.h"
+
+namespace ballmouse::sculpt {
+namespace {
+
+using testing::apply_line;
+using testing::apply_lines;
+
+void expect_failure(Session& session, const std::string& line, const std::string& message) {
+  const ApplyResult result = apply_line(session, line);
+  EXPECT_EQ(result.kind, ApplyResult::Kind::failed) << line;
+  EXPECT_EQ(result.message, message) << line;
+}
+
+TEST(SessionCommands, BadCommandsSayWhichArgumentIsWrong) {
+  Session session;
+  apply_lines(session, {R"({"ev":"cmd","name":"primitive","shape":"grid","segments":3})"});
+  expect_failure(session, R"({"ev":"cmd","name":"wobble"})", "unknown command \"wobble\"");
+  expect_failure(session, R"({"ev":"cmd","name":"primitive","shape":"torus"})",
+                 "cmd primitive: \"shape\" must be uvsphere, icosphere, cylinder, cube or grid "
+                 "(not \"torus\")");
+  expect_failure(session, R"({"ev":"cmd","name":"primitive","shape":"icosphere","level":12})",
+                 "cmd primitive: \"level\" must be an integer from 0 to 9");
+  expect_failure(session, R"({"ev":"cmd","name":"primitive","shape":"cube","rings":3})",
+                 "cmd primitive: unknown argument \"rings\"");
+  expect_failure(session, R"({"ev":"cmd","name":"falloff","falloff":"gaussian"})",
+                 "cmd falloff: unknown falloff \"gaussian\" (bell, cusp, single, box, sine, wave, "
+                 "alps, smooth, sphere, root, inverse-square, sharp, linear, constant)");
+  expect_failure(session, R"({"ev":"cmd","name":"tool","tool":"chisel"})",
+                 "cmd tool: \"tool\" must be one of navigate, create, select, deform, pivot (not "
+                 "\"chisel\")");
+  expect_failure(session, R"({"ev":"cmd","name":"select","vertices":[1,99]})",
+                 "cmd select: \"vertices\": there is no vertex 99 (the mesh has 16)");
+  expect_failure(session, R"({"ev":"cmd","name":"select","vertices":[1],"mode":"xor"})",
+                 "cmd select: \"mode\" must be set, add or remove (not \"xor\")");
+  expect_failure(session, R"({"ev":"cmd","name":"deform","apex":3})",
+                 "cmd deform: missing argument \"offset\"");
+  expect_failure(session, R"({"ev":"cmd","name":"deform","apex":3,"offset":[0,1]})",
+                 "cmd deform: \"offset\" must be three finite numbers [x, y, z]");
+  expect_failure(session, R"({"ev":"cmd","name":"pivot","point":"middle"})",
+                 "cmd pivot: \"point\" must be three finite numbers [x, y, z]");
+  expect_failure(session, R"({"ev":"cmd","name":"load"})", "cmd load: missing argument \"path\"");
+  // Nothing of that touched the document.
+  EXPECT_EQ(session.history().undo_count(), 0u);
+  EXPECT_EQ(session.tool(), Tool::navigate);
+}
+
+TEST(SessionCommands, SettingsCommands) {
+  Session session;
+  apply_lines(
+      session,
+      {R"({"ev":"cmd","name":"tool","tool":"pivot"})",
+       R"({"ev":"cmd","name":"falloff","falloff":"inverse-square"})",
+       R"({"ev":"cmd","name":"element","element":"edge"})",
+       R"({"ev":"cmd","name":"sweep","mode":"toggle","visibility":"see-through","radius":30})",
+       R"({"ev":"cmd","name":"mirror","axis":"y","offset":0.5})",
+       R"({"ev":"cmd","name":"navigation","translation-lock":true,"dominant-axis":true,"rotation-gain":0.001})",
+       R"({"ev":"cmd","name":"projection","kind":"orthographic","half-height":2})"});
+  EXPECT_EQ(session.tool(), Tool::pivot);
+  EXPECT_EQ(session.falloff(), Falloff::inverse_square);
+  EXPECT_EQ(session.element(), Element::edge);
+  EXPECT_EQ(session.sweep_settings().mode, SweepMode::toggle);
+  EXPECT_FALSE(session.sweep_settings().visible_only);
+  EXPECT_EQ(session.sweep_settings().radius, 30.0);
+  ASSERT_TRUE(session.mirror());
+  EXPECT_EQ(session.mirror()->normal, glm::dvec3(0, 1, 0));
+  EXPECT_EQ(session.mirror()->offset, 0.5);
+  EXPECT_TRUE(session.motion_settings().translation_locked);
+  EXPECT_TRUE(session.motion_settings().dominant_axis);
+  EXPECT_FALSE(session.motion_settings().rotation_locked);
+  EXPECT_EQ(session.motion_settings().rotation_gain, 0.001);
+  EXPECT_EQ(session.chain().projection.kind, ProjectionKind::orthographic);
+  EXPECT_EQ(session.chain().projection.half_height, 2.0);
+  apply_lines(session, {R"({"ev":"cmd","name":"mirror","axis":"none"})"});
+  EXPECT_FALSE(session.mirror());
+}
+
+TEST(SessionInput, DeviceButtonsToggleOnPressAndCanBeRebound) {
+  Session session;
+  const ApplyResult first = apply_line(session, R"({"ev":"buttons","mask":1})");
+  EXPECT_TRUE(session.motion_settings().dominant_axis);
+  EXPECT_EQ(first.notices, std::vector<std::string>{"dominant axis on"});
+  apply_lines(session, {R"({"ev":"buttons","mask":1})", R"({"ev":"buttons","mask":0})"});
+  EXPECT_TRUE(session.motion_settings().dominant_axis);  // held, then released: no new press
+  apply_lines(session, {R"({"ev":"buttons","mask":6})"});
+  EXPECT_TRUE(session.motion_settings().translation_locked);
+  EXPECT_TRUE(session.motion_settings().rotation_locked);
+  apply_lines(session,
+              {R"({"ev":"cmd","name":"bind-button","button":4,"action":"reset-view"})",
+               R"({"ev":"cmd","name":"navigation","translation-lock":false,"rotation-lock":false})",
+               R"({"ev":"motion","axes":[300,0,0,0,500,0]})"});
+  EXPECT_NE(session.chain().node, glm::dmat4(1.0));
+  apply_lines(session, {R"({"ev":"buttons","mask":8})"});
+  EXPECT_EQ(session.chain().node, glm::dmat4(1.0));
+}
+
+TEST(SessionInput, KeysUndoRedoCommitAndCancel) {
+  Session session;
+  apply_lines(session, {R"({"ev":"cmd","name":"primitive","shape":"grid","segments":2})",
+                        R"({"ev":"cmd","name":"deform","apex":4,"offset":[0,0,1]})",
+                        R"({"ev":"key","key":"enter"})"});
+  EXPECT_EQ(session.deformation(), nullptr);
+  EXPECT_EQ(session.mesh().point(session.mesh().vertex_handle(4))[2], 1.0f);
+  apply_lines(session, {R"({"ev":"key","key":"z","mods":["ctrl"]})"});
+  EXPECT_EQ(session.mesh().point(session.mesh().vertex_handle(4))[2], 0.0f);
+  apply_lines(session, {R"({"ev":"key","key":"z","mods":["ctrl","shift"]})"});
+  EXPECT_EQ(session.mesh().point(session.mesh().vertex_handle(4))[2], 1.0f);
+  apply_lines(session, {R"({"ev":"cmd","name":"deform","apex":0,"offset":[0,0,2]})",
+                        R"({"ev":"key","key":"escape"})"});
+  EXPECT_EQ(session.mesh().point(session.mesh().vertex_handle(0))[2], 0.0f);
+  const ApplyResult nothing = apply_line(session, R"({"ev":"key","key":"y","mods":["ctrl"]})");
+  EXPECT_EQ(nothing.notices, std::vector<std::string>{"nothing to redo"});
+  // Keys without a binding do nothing.
+  EXPECT_EQ(apply_line(session, R"({"ev":"key","key":"q"})").kind, ApplyResult::Kind::done);
+}
+
+TEST(SessionInput, RedoWhileDeformingIsRefused) {
+  Session session;
+  apply_lines(session,
+              {R"({"ev":"cmd","name":"primitive","shape":"grid","segments":2})",
+               R"({"ev":"cmd","name":"select","vertices":[1]})", R"({"ev":"cmd","name":"undo"})",
+               R"({"ev":"cmd","name":"deform","apex":4,"offset":[0,0,1]})"});
+  const ApplyResult redo = apply_line(session, R"({"ev":"cmd","name":"redo"})");
+  EXPECT_EQ(redo.kind, ApplyResult::Kind::refused);
+  EXPECT_EQ(redo.message, "commit or cancel the deformation before redoing");
+}
+
+TEST(SessionFiles, PathsAreRelativeToTheLogAndErrorsNameTheFile) {
+  const testing::TempDir dir;
+  testing::write_file(dir / "start.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  Session session(dir.path());
+  apply_lines(session, {R"({"ev":"cmd","name":"load","path":"start.off"})",
+                        R"({"ev":"cmd","name":"deform","apex":2,"offset":[0,0,0.5]})",
+                        R"({"ev":"cmd","name":"save","path":"out.obj"})"});
+  EXPECT_EQ(session.deformation(), nullptr);  // saving committed it
+  EXPECT_EQ(testing::read_file(dir / "out.obj"),
+            "# ballmouse-sculpt\nv 0 0 0\nv 1 0 0\nv 0 1 0.5\nf 1 2 3\n");
+  expect_failure(
+      session, R"({"ev":"cmd","name":"load","path":"gone.ply"})",
+      "cmd load: cannot read '" + (dir / "gone.ply").string() + "': No such file or directory");
+  EXPECT_EQ(session.mesh().n_vertices(), 3u);  // the document is still there
+  const ApplyResult partly = [&] {
+    testing::write_file(dir / "partly.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 2\n");
+    return apply_line(session, R"({"ev":"cmd","name":"load","path":"partly.obj"})");
+  }();
+  EXPECT_EQ(partly.kind, ApplyResult::Kind::done);
+  ASSERT_EQ(partly.notices.size(), 1u);
+  EXPECT_NE(partly.notices[0].find("skipped 1 of 2 faces: 1 repeat a vertex"), std::string::npos);
+}
+
+TEST(SessionHistory, UndoMemoryFollowsWhatChangedNotTheMesh) {
+  Session session;
+  apply_lines(session, {R"({"ev":"cmd","name":"primitive","shape":"icosphere","level":7})"});
+  ASSERT_EQ(session.mesh().n_vertices(), 163842u);
+  apply_lines(session,
+              {R"({"ev":"cmd","name":"select","vertices":[0,12,13,14,15,16,17,18,19,20]})"});
+  const size_t after_select = session.history().bytes();
+  EXPECT_LT(after_select, 200u);
+  apply_lines(session, {R"({"ev":"cmd","name":"deform","apex":0,"offset":[0,0.2,0]})",
+                        R"({"ev":"cmd","name":"commit"})"});
+  EXPECT_LT(session.history().bytes() - after_select, 10 * 28u + 200u);
+  apply_lines(session, {R"({"ev":"cmd","name":"undo"})", R"({"ev":"cmd","name":"undo"})"});
+  EXPECT_EQ(session.history().redo_count(), 2u);
+  // A new action forgets what could be redone, and its memory.
+  apply_lines(session, {R"({"ev":"cmd","name":"select","vertices":[5]})"});
+  EXPECT_EQ(session.history().redo_count(), 0u);
+  EXPECT_LT(session.history().bytes(), 200u);
+}
+
+TEST(PivotTool, DraggingMovesTheCentreAndNotTheObjectAndAClickCentresOnThePickedPoint) {
+  Session session;
+  apply_lines(session, {R"({"ev":"cmd","name":"primitive","shape":"icosphere","level":2})",
+                        R"({"ev":"motion","axes":[200,-100,0,300,-500,100]})",
+                        R"({"ev":"cmd","name":"tool","tool":"pivot"})"});
+  auto window_positions = [&] {
+    std::vector<glm::dvec2> positions;
+    const glm::dmat4 model_to_clip = session.chain().model_to_clip();
+    for (const auto v : session.mesh().vertices()) {
+      const Point& p = session.mesh().point(v);
+      positions.push_back(
+          project_to_window(model_to_clip, session.chain().viewport, {p[0], p[1], p[2]}).position);
+    }
+    return positions;
+  };
+  const std::vector<glm::dvec2> before = window_positions();
+  const glm::dvec3 centre_before(session.chain().node[3]);
+  apply_lines(session,
+              {R"({"ev":"mouse","x":700,"y":300})", R"({"ev":"press","button":"left"})",
+               R"({"ev":"mouse","x":760,"y":330})", R"({"ev":"release","button":"left"})"});
+  EXPECT_GT(glm::length(glm::dvec3(session.chain().node[3]) - centre_before), 0.01);
+  const std::vector<glm::dvec2> after = window_positions();
+  for (size_t i = 0; i < before.size(); ++i)
+    EXPECT_NEAR(glm::length(after[i] - before[i]), 0.0, 1e-7);
+
+  // A click without a drag: the centre moves onto the surface under the cursor.
+  apply_lines(session, {R"({"ev":"mouse","x":640,"y":360})", R"({"ev":"press","button":"left"})",
+                        R"({"ev":"release","button":"left"})"});
+  const Ray ray = cursor_ray(session.chain(), {640, 360});
+  const glm::dvec3 centre_model = glm::dvec3(
+      glm::inverse(session.chain().node * session.chain().model) * session.chain().node[3]);
+  const glm::dvec3 along = centre_model - ray.origin;
+  EXPECT_NEAR(glm::length(glm::cross(along, ray.direction)) / glm::length(ray.direction), 0.0,
+              1e-9);
+  EXPECT_NEAR(glm::length(centre_model), 1.0, 0.05);  // on the sphere's surface
+  const std::vector<glm::dvec2> centred = window_positions();
+  for (size_t i = 0; i < before.size(); ++i)
+    EXPECT_NEAR(glm::length(centred[i] - before[i]), 0.0, 1e-7);
+  // Clicking beside the object is refused.
+  apply_lines(session, {R"({"ev":"mouse","x":5,"y":5})"});
+  EXPECT_EQ(apply_line(session, R"({"ev":"press","button":"left"})").kind, ApplyResult::Kind::done);
+  const ApplyResult missed = apply_line(session, R"({"ev":"release","button":"left"})");
+  EXPECT_EQ(missed.kind, ApplyResult::Kind::refused);
+  EXPECT_EQ(missed.message, "nothing under the cursor to centre the rotation on");
+}
+
+}  // namespace
+}  // namespace ballmouse::sculpt
