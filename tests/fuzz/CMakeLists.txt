@@ -24,7 +24,7 @@ foreach(source IN LISTS fuzz_sources)
   add_test(NAME fuzz.${name}
            COMMAND ${CMAKE_COMMAND} -DFUZZER=$<TARGET_FILE:${name}>
                    -DSEEDS=${PROJECT_SOURCE_DIR}/tests/corpus/${corpus}
-                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/work/${name}
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/runs/${name}
                    -DSECONDS=${BALLMOUSE_FUZZ_SECONDS}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.cmake)
   set_tests_properties(fuzz.${name} PROPERTIES LABELS fuzz)

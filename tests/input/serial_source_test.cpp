@@ -10,20 +10,17 @@
 #include <time.h>
 #include <unistd.h>
 
-#include <atomic>
 #include <cstdlib>
 #include <filesystem>
 #include <functional>
 #include <memory>
-#include <sstream>
-#include <thread>
 
-#include "host/emulator/pty_link.h"
-#include "host/emulator/runner.h"
+#include "host/emulator/emulated_port.h"
 
 namespace ballmouse::input {
 namespace {
 
+using emulator::EmulatedPort;
 using Axes = std::array<std::int16_t, kAxisCount>;
 
 bool shim_loaded() {
@@ -36,33 +33,6 @@ std::filesystem::path scratch_link(const std::string& name) {
   return std::filesystem::temp_directory_path() /
          ("ballmouse-" + name + "-" + std::to_string(getpid()));
 }
-
-// One emulated device served on a pty in real time, its slave reachable at `link`.
-class EmulatedPort {
- public:
-  EmulatedPort(const std::string& model, const std::string& script,
-               const std::filesystem::path& link)
-      : device_(emulator::make_device(model)) {
-    std::istringstream text(script);
-    player_ = std::make_unique<emulator::Player>(*device_,
-                                                 emulator::parse_script(text, device_->family()));
-    pty_.link_at(link);
-    options_.should_stop = [this] { return stop_.load(); };
-    thread_ = std::thread([this] { emulator::run_on_pty(*device_, *player_, pty_, options_); });
-  }
-  ~EmulatedPort() {
-    stop_ = true;
-    thread_.join();
-  }
-
- private:
-  std::unique_ptr<emulator::Device> device_;
-  std::unique_ptr<emulator::Player> player_;
-  emulator::PtyLink pty_;
-  std::atomic<bool> stop_{false};
-  emulator::PtyRunOptions options_;
-  std::thread thread_;
-};
 
 // Waits on the source until `done` says so or `limit` passes; returns every event seen.
 std::vector<InputEvent> collect_until(

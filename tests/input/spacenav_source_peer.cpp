@@ -11,16 +11,12 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <atomic>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <memory>
-#include <sstream>
-#include <thread>
 
-#include "host/emulator/pty_link.h"
-#include "host/emulator/runner.h"
+#include "host/emulator/emulated_port.h"
 #include "host/input/spacenav_source.h"
 
 extern char** environ;
@@ -29,6 +25,7 @@ namespace ballmouse::input {
 namespace {
 
 namespace fs = std::filesystem;
+using emulator::EmulatedPort;
 using Axes = std::array<std::int16_t, kAxisCount>;
 
 const fs::path kSocket = "/run/spnav.sock";
@@ -51,30 +48,6 @@ class RemoveScratch : public testing::Environment {
 };
 const testing::Environment* const remove_scratch =
     testing::AddGlobalTestEnvironment(new RemoveScratch);
-class EmulatedPort {
- public:
-  EmulatedPort(const std::string& script, const fs::path& link)
-      : device_(emulator::make_device("4000flx")) {
-    std::istringstream text(script);
-    player_ = std::make_unique<emulator::Player>(*device_,
-                                                 emulator::parse_script(text, device_->family()));
-    pty_.link_at(link);
-    options_.should_stop = [this] { return stop_.load(); };
-    thread_ = std::thread([this] { emulator::run_on_pty(*device_, *player_, pty_, options_); });
-  }
-  ~EmulatedPort() {
-    stop_ = true;
-    thread_.join();
-  }
-
- private:
-  std::unique_ptr<emulator::Device> device_;
-  std::unique_ptr<emulator::Player> player_;
-  emulator::PtyLink pty_;
-  std::atomic<bool> stop_{false};
-  emulator::PtyRunOptions options_;
-  std::thread thread_;
-};
 
 // spacenavd in the foreground, started from / as host-notes.md 6.1 requires, serving `device`.
 class Spacenavd {
@@ -173,16 +146,16 @@ TEST_F(SpacenavSourceAgainstSpacenavd, ReportsThatSpacenavdIsNotRunning) {
 TEST_F(SpacenavSourceAgainstSpacenavd, DeliversTheBallsMotionAndButtonsAndSurvivesARestart) {
   // Wire order is the canonical frame for a Spaceball, and spacenavd passes it through.
   const fs::path link = scratch("ttyEMU");
-  EmulatedPort port(
-      "{\"t\":5.0,\"axes\":[100,-200,300,40,-50,60]}\n"
-      "{\"t\":5.5,\"axes\":[0,0,0,0,0,0]}\n"
-      "{\"t\":6.0,\"buttons\":1}\n"
-      "{\"t\":6.4,\"buttons\":0}\n"
-      "{\"t\":6.8,\"buttons\":2}\n"
-      "{\"t\":7.2,\"buttons\":0}\n"
-      "{\"t\":7.6,\"axes\":[-8000,8000,-300,1600,-1600,500]}\n"
-      "{\"t\":8.0,\"axes\":[0,0,0,0,0,0]}\n",
-      link);
+  EmulatedPort port("4000flx",
+                    "{\"t\":5.0,\"axes\":[100,-200,300,40,-50,60]}\n"
+                    "{\"t\":5.5,\"axes\":[0,0,0,0,0,0]}\n"
+                    "{\"t\":6.0,\"buttons\":1}\n"
+                    "{\"t\":6.4,\"buttons\":0}\n"
+                    "{\"t\":6.8,\"buttons\":2}\n"
+                    "{\"t\":7.2,\"buttons\":0}\n"
+                    "{\"t\":7.6,\"axes\":[-8000,8000,-300,1600,-1600,500]}\n"
+                    "{\"t\":8.0,\"axes\":[0,0,0,0,0,0]}\n",
+                    link);
   auto daemon = std::make_unique<Spacenavd>(link);
   ASSERT_TRUE(daemon->listening()) << "spacenavd did not start (is it installed?)";
 
