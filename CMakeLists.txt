@@ -10,6 +10,7 @@ option(BALLMOUSE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSani
 option(BALLMOUSE_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 option(BALLMOUSE_FIRMWARE "Build the AVR side (needs gcc-avr and avr-libc)" ON)
 option(BALLMOUSE_SCULPT "Build the sculpt core and ballmouse-sculpt (needs OpenMesh and GLM)" ON)
+option(BALLMOUSE_GUI "Build the sculptor's window (needs GLFW, epoxy, Dear ImGui, stb)" ON)
 option(BALLMOUSE_SYSTEM_TESTS "Register tests that start real peers (spacenavd)" ON)
 
 set(CMAKE_CXX_STANDARD 20)

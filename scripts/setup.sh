@@ -9,8 +9,14 @@ packages=(
   # host libraries
   nlohmann-json3-dev libcli11-dev libopenmesh-dev libglm-dev
   libhidapi-dev libusb-1.0-0-dev libserialport-dev
+  # the sculptor's window
+  libglfw3-dev libepoxy-dev libimgui-dev libstb-dev
   # tests and benchmarks
   libgtest-dev libbenchmark-dev spacenavd libspnav-dev
+  xvfb xauth mesa-utils
+  # the Linux USB/HID test: a Debian kernel booted under QEMU (the kernel itself is fetched
+  # at test time by tests/system/linux-usb)
+  qemu-system-x86 busybox-static
   # firmware
   gcc-avr avr-libc binutils-avr simavr libsimavr-dev libelf-dev
 )

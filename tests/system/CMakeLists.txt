@@ -23,3 +23,7 @@ add_test(NAME system.spacenavd_differential
                  --ballmouse $<TARGET_FILE:ballmouse> --client $<TARGET_FILE:spnav_client>
                  --workdir ${CMAKE_CURRENT_BINARY_DIR}/spacenavd)
 set_tests_properties(system.spacenavd_differential PROPERTIES LABELS system TIMEOUT 120)
+
+if(BALLMOUSE_FIRMWARE AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/linux-usb/CMakeLists.txt)
+  add_subdirectory(linux-usb)
+endif()
