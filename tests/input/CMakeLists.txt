@@ -65,7 +65,7 @@ set_tests_properties(input.monitor_cli PROPERTIES LABELS input TIMEOUT 120)
 # so it is a system test, run in a private mount namespace (run_in_private_run.sh).
 if(BALLMOUSE_SYSTEM_TESTS)
   add_executable(spacenav_source_peer spacenav_source_peer.cpp)
-  target_include_directories(spacenav_source_peer PRIVATE ${PROJECT_SOURCE_DIR})
+  target_include_directories(spacenav_source_peer PRIVATE ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
   target_link_libraries(spacenav_source_peer PRIVATE ballmouse_input ballmouse_emulator
                         ballmouse_protocol GTest::gtest GTest::gtest_main)
   set_target_properties(spacenav_source_peer PROPERTIES RUNTIME_OUTPUT_DIRECTORY

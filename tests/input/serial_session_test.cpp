@@ -10,6 +10,7 @@
 
 #include "host/emulator/device.h"
 #include "host/emulator/script.h"
+#include "input/input_event_checks.h"
 
 namespace ballmouse::input {
 namespace {
@@ -17,7 +18,9 @@ namespace {
 using emulator::kMillisecond;
 using emulator::kSecond;
 using emulator::Micros;
-using Axes = std::array<std::int16_t, kAxisCount>;
+using test::Axes;
+using test::button_masks;
+using test::motion_states;
 
 const char* kPort = "/dev/ttyTEST";
 
@@ -63,32 +66,9 @@ struct Bench {
   }
 
   std::vector<const InputEvent*> of_kind(InputEvent::Kind kind) const {
-    std::vector<const InputEvent*> found;
-    for (const InputEvent& event : events) {
-      if (event.kind == kind) found.push_back(&event);
-    }
-    return found;
+    return test::events_of_kind(events, kind);
   }
 };
-
-// Distinct successive motion states, without the rest packets that come before any motion.
-std::vector<Axes> motion_states(const std::vector<InputEvent>& events) {
-  std::vector<Axes> states;
-  for (const InputEvent& event : events) {
-    if (event.kind != InputEvent::Kind::motion) continue;
-    if (states.empty() && event.axes == Axes{}) continue;
-    if (states.empty() || states.back() != event.axes) states.push_back(event.axes);
-  }
-  return states;
-}
-
-std::vector<std::uint32_t> button_masks(const std::vector<InputEvent>& events) {
-  std::vector<std::uint32_t> masks;
-  for (const InputEvent& event : events) {
-    if (event.kind == InputEvent::Kind::buttons) masks.push_back(event.buttons);
-  }
-  return masks;
-}
 
 std::size_t count(const std::string& text, const std::string& what) {
   std::size_t found = 0;

@@ -16,12 +16,17 @@
 #include <memory>
 
 #include "host/emulator/emulated_port.h"
+#include "input/input_event_checks.h"
 
 namespace ballmouse::input {
 namespace {
 
 using emulator::EmulatedPort;
-using Axes = std::array<std::int16_t, kAxisCount>;
+using test::Axes;
+using test::button_masks;
+using test::collect_until;
+using test::events_of_kind;
+using test::motion_states;
 
 bool shim_loaded() {
   const char* preload = std::getenv("LD_PRELOAD");
@@ -32,45 +37,6 @@ bool shim_loaded() {
 std::filesystem::path scratch_link(const std::string& name) {
   return std::filesystem::temp_directory_path() /
          ("ballmouse-" + name + "-" + std::to_string(getpid()));
-}
-
-// Waits on the source until `done` says so or `limit` passes; returns every event seen.
-std::vector<InputEvent> collect_until(
-    Source& source, const std::function<bool(const std::vector<InputEvent>&)>& done,
-    std::chrono::seconds limit) {
-  std::vector<InputEvent> events;
-  const auto deadline = Clock::now() + limit;
-  while (!done(events) && Clock::now() < deadline) {
-    source.wait(events, std::chrono::milliseconds(100));
-  }
-  return events;
-}
-
-std::vector<Axes> motion_states(const std::vector<InputEvent>& events) {
-  std::vector<Axes> states;
-  for (const InputEvent& event : events) {
-    if (event.kind != InputEvent::Kind::motion) continue;
-    if (states.empty() && event.axes == Axes{}) continue;
-    if (states.empty() || states.back() != event.axes) states.push_back(event.axes);
-  }
-  return states;
-}
-
-std::vector<std::uint32_t> button_masks(const std::vector<InputEvent>& events) {
-  std::vector<std::uint32_t> masks;
-  for (const InputEvent& event : events) {
-    if (event.kind == InputEvent::Kind::buttons) masks.push_back(event.buttons);
-  }
-  return masks;
-}
-
-std::vector<const InputEvent*> of_kind(const std::vector<InputEvent>& events,
-                                       InputEvent::Kind kind) {
-  std::vector<const InputEvent*> found;
-  for (const InputEvent& event : events) {
-    if (event.kind == kind) found.push_back(&event);
-  }
-  return found;
 }
 
 // Canonical frame: the emulator turns it into each family's wire order and signs.
@@ -107,12 +73,12 @@ TEST_P(EveryFamilyOnAPty, IsFoundAndPlaysItsScriptThroughLibserialport) {
       source, [](const auto& seen) { return motion_states(seen).size() >= kScriptMotion.size(); },
       std::chrono::seconds(15));
 
-  const auto connected = of_kind(events, InputEvent::Kind::connected);
+  const auto connected = events_of_kind(events, InputEvent::Kind::connected);
   ASSERT_FALSE(connected.empty());
   EXPECT_EQ(connected.back()->device, std::string(expected.device) + " on " + link.string());
   EXPECT_EQ(source.describe(), std::string(expected.device) + " on " + link.string());
-  EXPECT_TRUE(of_kind(events, InputEvent::Kind::error).empty())
-      << of_kind(events, InputEvent::Kind::error)[0]->message;
+  EXPECT_TRUE(events_of_kind(events, InputEvent::Kind::error).empty())
+      << events_of_kind(events, InputEvent::Kind::error)[0]->message;
   EXPECT_EQ(motion_states(events), kScriptMotion);
   EXPECT_EQ(button_masks(events), (std::vector<std::uint32_t>{2, 0}));
 }
@@ -144,7 +110,8 @@ TEST(SerialSource, PortThatClosesAndComesBackIsReconnected) {
 
   port.reset();  // the pty goes away, as a USB adapter does when unplugged
   auto gone = collect_until(
-      source, [](const auto& seen) { return !of_kind(seen, InputEvent::Kind::error).empty(); },
+      source,
+      [](const auto& seen) { return !events_of_kind(seen, InputEvent::Kind::error).empty(); },
       std::chrono::seconds(5));
   std::vector<InputEvent::Kind> kinds;
   for (const InputEvent& event : gone)
@@ -164,7 +131,7 @@ TEST(SerialSource, PortThatClosesAndComesBackIsReconnected) {
   auto back = collect_until(
       source, [](const auto& seen) { return !motion_states(seen).empty(); },
       std::chrono::seconds(12));
-  const auto connected = of_kind(back, InputEvent::Kind::connected);
+  const auto connected = events_of_kind(back, InputEvent::Kind::connected);
   ASSERT_EQ(connected.size(), 1u);
   EXPECT_EQ(connected[0]->device, "Spaceball 4000FLX on " + link.string());
   EXPECT_EQ(motion_states(back), (std::vector<Axes>{{0, 0, -700, 0, 0, 0}}));
@@ -181,12 +148,12 @@ TEST(SerialSource, DeviceThatResetsItselfIsInitialisedAgain) {
   const auto events = collect_until(
       source, [](const auto& seen) { return !motion_states(seen).empty(); },
       std::chrono::seconds(14));
-  const auto errors = of_kind(events, InputEvent::Kind::error);
+  const auto errors = events_of_kind(events, InputEvent::Kind::error);
   ASSERT_EQ(errors.size(), 1u);
   EXPECT_EQ(errors[0]->message,
             "Spaceball 4000FLX on " + link.string() + " reset itself; initialising it again");
-  EXPECT_EQ(of_kind(events, InputEvent::Kind::connected).size(), 1u);
-  EXPECT_TRUE(of_kind(events, InputEvent::Kind::disconnected).empty());
+  EXPECT_EQ(events_of_kind(events, InputEvent::Kind::connected).size(), 1u);
+  EXPECT_TRUE(events_of_kind(events, InputEvent::Kind::disconnected).empty());
   EXPECT_EQ(motion_states(events), (std::vector<Axes>{{0, 0, 0, 0, 0, 321}}));
 }
 

@@ -18,6 +18,7 @@
 
 #include "host/emulator/emulated_port.h"
 #include "host/input/spacenav_source.h"
+#include "input/input_event_checks.h"
 
 extern char** environ;
 
@@ -26,7 +27,9 @@ namespace {
 
 namespace fs = std::filesystem;
 using emulator::EmulatedPort;
-using Axes = std::array<std::int16_t, kAxisCount>;
+using test::Axes;
+using test::button_masks;
+using test::collect_until;
 
 const fs::path kSocket = "/run/spnav.sock";
 
@@ -86,17 +89,6 @@ class Spacenavd {
   bool started_ = false;
 };
 
-std::vector<InputEvent> collect_until(
-    Source& source, const std::function<bool(const std::vector<InputEvent>&)>& done,
-    std::chrono::seconds limit) {
-  std::vector<InputEvent> events;
-  const auto deadline = Clock::now() + limit;
-  while (!done(events) && Clock::now() < deadline) {
-    source.wait(events, std::chrono::milliseconds(100));
-  }
-  return events;
-}
-
 // Distinct successive non-zero states: spacenavd may pass on a different number of identical
 // packets, never other values.
 std::vector<Axes> motion_states(const std::vector<InputEvent>& events) {
@@ -106,14 +98,6 @@ std::vector<Axes> motion_states(const std::vector<InputEvent>& events) {
     if (states.empty() || states.back() != event.axes) states.push_back(event.axes);
   }
   return states;
-}
-
-std::vector<std::uint32_t> button_masks(const std::vector<InputEvent>& events) {
-  std::vector<std::uint32_t> masks;
-  for (const InputEvent& event : events) {
-    if (event.kind == InputEvent::Kind::buttons) masks.push_back(event.buttons);
-  }
-  return masks;
 }
 
 std::size_t count(const std::vector<InputEvent>& events, InputEvent::Kind kind) {
