@@ -31,6 +31,32 @@ void append_point(std::string& out, const Point& p) {
   append_number(out, p[2]);
 }
 
+// One "x y z" line per point.
+void append_text_points(std::string& out, const MeshArrays& arrays) {
+  for (const Point& p : arrays.points) {
+    append_point(out, p);
+    out += '\n';
+  }
+}
+
+// One "n i0 i1 ..." line per face (0-based indices), as OFF and PLY both write them.
+void append_text_faces(std::string& out, const MeshArrays& arrays) {
+  for (size_t face = 0; face < arrays.face_count(); ++face) {
+    append_number(out, arrays.face_size(face));
+    for (size_t k = 0; k < arrays.face_size(face); ++k) {
+      out += ' ';
+      append_number(out, static_cast<size_t>(arrays.face_begin(face)[k]));
+    }
+    out += '\n';
+  }
+}
+
+void append_binary_points(std::string& out, const MeshArrays& arrays, ByteOrder order) {
+  for (const Point& p : arrays.points)
+    for (int k = 0; k < 3; ++k)
+      append_scalar(out, p[k], order);
+}
+
 std::string encode_obj(const MeshArrays& arrays) {
   std::string out = "# ballmouse-sculpt\n";
   for (const Point& p : arrays.points) {
@@ -55,9 +81,7 @@ std::string encode_off(const MeshArrays& arrays, bool binary) {
     append_scalar(out, static_cast<int32_t>(arrays.points.size()), ByteOrder::big);
     append_scalar(out, static_cast<int32_t>(arrays.face_count()), ByteOrder::big);
     append_scalar(out, int32_t{0}, ByteOrder::big);
-    for (const Point& p : arrays.points)
-      for (int k = 0; k < 3; ++k)
-        append_scalar(out, p[k], ByteOrder::big);
+    append_binary_points(out, arrays, ByteOrder::big);
     for (size_t face = 0; face < arrays.face_count(); ++face) {
       append_scalar(out, static_cast<int32_t>(arrays.face_size(face)), ByteOrder::big);
       for (size_t k = 0; k < arrays.face_size(face); ++k)
@@ -70,18 +94,8 @@ std::string encode_off(const MeshArrays& arrays, bool binary) {
   out += ' ';
   append_number(out, arrays.face_count());
   out += " 0\n";
-  for (const Point& p : arrays.points) {
-    append_point(out, p);
-    out += '\n';
-  }
-  for (size_t face = 0; face < arrays.face_count(); ++face) {
-    append_number(out, arrays.face_size(face));
-    for (size_t k = 0; k < arrays.face_size(face); ++k) {
-      out += ' ';
-      append_number(out, static_cast<size_t>(arrays.face_begin(face)[k]));
-    }
-    out += '\n';
-  }
+  append_text_points(out, arrays);
+  append_text_faces(out, arrays);
   return out;
 }
 
@@ -101,9 +115,7 @@ std::string encode_ply(const MeshArrays& arrays, bool binary) {
   if (binary) {
     out.reserve(out.size() + 12 * arrays.points.size() + arrays.face_count() +
                 4 * arrays.face_vertices.size());
-    for (const Point& p : arrays.points)
-      for (int k = 0; k < 3; ++k)
-        append_scalar(out, p[k], ByteOrder::little);
+    append_binary_points(out, arrays, ByteOrder::little);
     for (size_t face = 0; face < arrays.face_count(); ++face) {
       const size_t size = arrays.face_size(face);
       if (short_counts)
@@ -115,18 +127,8 @@ std::string encode_ply(const MeshArrays& arrays, bool binary) {
     }
     return out;
   }
-  for (const Point& p : arrays.points) {
-    append_point(out, p);
-    out += '\n';
-  }
-  for (size_t face = 0; face < arrays.face_count(); ++face) {
-    append_number(out, arrays.face_size(face));
-    for (size_t k = 0; k < arrays.face_size(face); ++k) {
-      out += ' ';
-      append_number(out, static_cast<size_t>(arrays.face_begin(face)[k]));
-    }
-    out += '\n';
-  }
+  append_text_points(out, arrays);
+  append_text_faces(out, arrays);
   return out;
 }
 
