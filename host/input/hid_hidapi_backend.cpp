@@ -51,7 +51,11 @@ class HidapiDevice : public HidDevice {
   HidapiDevice& operator=(const HidapiDevice&) = delete;
 
   int read(std::span<std::uint8_t> buffer, int timeout_ms) override {
-    return hid_read_timeout(device_, buffer.data(), buffer.size(), timeout_ms);
+    errno = 0;
+    const int length = hid_read_timeout(device_, buffer.data(), buffer.size(), timeout_ms);
+    // A signal (Ctrl-C on `ballmouse monitor`) interrupts the wait; the device is still there.
+    if (length < 0 && errno == EINTR) return 0;
+    return length;
   }
   int get_feature_report(std::span<std::uint8_t> report) override {
     return hid_get_feature_report(device_, report.data(), report.size());
