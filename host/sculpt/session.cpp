@@ -1,6 +1,7 @@
 #include "host/sculpt/session.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <utility>
@@ -20,6 +21,13 @@ namespace ballmouse::sculpt {
 namespace {
 
 constexpr double kPickRadius = 8.0;  // pixels: how far from the cursor a lone vertex is found
+
+// One counter for the revisions of every session, so that a view which goes on to draw another
+// session (a new or restored document) cannot take that session's state for one it has shown.
+uint64_t next_revision() {
+  static std::atomic<uint64_t> counter{0};
+  return ++counter;
+}
 
 std::string degrees(double radians) {
   char text[32];
@@ -287,6 +295,10 @@ void Session::replace_mesh(Mesh&& mesh, MeshAdjacency&& adjacency) {
   selection_.reset(mesh_.n_vertices(), mesh_.n_edges(), mesh_.n_faces());
   build_spatial_index(mesh_, adjacency_, index_);
   index_stale_ = false;
+  revisions_.topology = next_revision();
+  revisions_.geometry = next_revision();
+  revisions_.selection = next_revision();
+  deformation_span_.reset();
 }
 
 const SpatialIndex& Session::index() {
@@ -358,12 +370,14 @@ void Session::apply_geometry(const GeometryChange& change, bool forward) {
     points[change.vertices[k]] = positions[k];
   update_normals(adjacency_, change.vertices, mesh_);
   index_stale_ = true;
+  geometry_changed();
 }
 
 void Session::flip_selection(const SelectionChange& change) {
   std::vector<uint8_t>& flags = selection_.of(change.element);
   for (const uint32_t i : change.flipped)
     flags[i] = flags[i] != 0 ? 0 : 1;
+  if (!change.flipped.empty()) revisions_.selection = next_revision();
 }
 
 std::string Session::apply_topology(TopologyChange& change, bool forward) {
@@ -448,6 +462,7 @@ void Session::begin_deformation_at(uint32_t apex) {
   }
   deformation_ = begin_deformation(mesh_, adjacency_, index(), deformation_vertices(), apex,
                                    falloff_, mirror_);
+  deformation_began();
   if (deformation_->unmatched_mirror_vertices > 0)
     notices_.push_back("mirror: " + std::to_string(deformation_->unmatched_mirror_vertices) +
                        " selected vertices have no mirror image");
@@ -458,13 +473,16 @@ void Session::restart_deformation() {
   const glm::dvec3 offset = deformation_->offset;
   const uint32_t apex = deformation_->apex;
   set_deformation_offset(glm::dvec3(0.0), *deformation_, mesh_);
+  geometry_changed();
   deformation_ = begin_deformation(mesh_, adjacency_, index(), deformation_vertices(), apex,
                                    falloff_, mirror_);
+  deformation_began();
   set_offset(offset);
 }
 
 void Session::set_offset(const glm::dvec3& offset) {
   set_deformation_offset(offset, *deformation_, mesh_);
+  geometry_changed();
 }
 
 void Session::commit_deformation() {
@@ -482,22 +500,38 @@ void Session::commit_deformation() {
     const Point* points = mesh_.points();
     for (const uint32_t v : geometry.vertices)
       geometry.after.push_back(points[v]);
+    // normal_region(moved) is the shaded set: the span still holds every change made.
     update_normals(adjacency_, geometry.vertices, mesh_);
     index_stale_ = true;
+    geometry_changed();
     step.changes.emplace_back(std::move(geometry));
   }
   deformation_.reset();
+  revisions_.deformation = next_revision();
   record(std::move(step));
+}
+
+void Session::geometry_changed() {
+  revisions_.geometry = next_revision();
+  if (deformation_ && deformation_span_) deformation_span_->last_revision = revisions_.geometry;
+}
+
+void Session::deformation_began() {
+  revisions_.deformation = next_revision();
+  deformation_span_ = DeformationSpan{revisions_.geometry, revisions_.geometry,
+                                      deformation_->moved_runs, deformation_->shaded_runs};
 }
 
 void Session::cancel_deformation() {
   pinching_ = false;
   if (!deformation_) return;
   set_deformation_offset(glm::dvec3(0.0), *deformation_, mesh_);
+  geometry_changed();
   for (const SelectionChange& change : deformation_selection_)
     flip_selection(change);
   deformation_selection_.clear();
   deformation_.reset();
+  revisions_.deformation = next_revision();
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -522,6 +556,7 @@ void Session::sweep_step() {
   swept_elements(mesh_, adjacency_, index(), {&sweep.last_frame, sweep.last_cursor},
                  {&now, cursor_}, sweep_settings_.radius, sweep.element, swept);
   std::vector<uint8_t>& flags = selection_.of(sweep.element);
+  bool flipped = false;
   for (const uint32_t i : swept) {
     if (sweep.touched[i] != 0) continue;
     const uint8_t wanted = sweep.mode == SweepMode::add      ? 1
@@ -532,7 +567,9 @@ void Session::sweep_step() {
     sweep.touched[i] = 1;
     flags[i] = wanted;
     sweep.flipped.push_back(i);
+    flipped = true;
   }
+  if (flipped) revisions_.selection = next_revision();
   sweep.last_frame = now;
   sweep.last_cursor = cursor_;
 }

@@ -87,7 +87,32 @@ class Session {
   // Create tool: the reference line of the first click, drawn fixed in the model.
   const std::optional<Ray>& first_ray() const { return first_ray_; }
   const History& history() const { return history_; }
+  // Device button n is button_actions()[n - 1].
+  const std::array<ButtonAction, 16>& button_actions() const { return button_actions_; }
   const glm::dvec2& cursor() const { return cursor_; }
+
+  // Change tracking for views that mirror the document (the renderer's GPU buffers): whenever
+  // a part of the document changes, its counter takes a value larger than any revision any
+  // session had before.
+  struct Revisions {
+    uint64_t topology = 0;     // the mesh was replaced: new elements or connectivity
+    uint64_t geometry = 0;     // positions or normals changed
+    uint64_t selection = 0;    // selection flags changed
+    uint64_t deformation = 0;  // a deformation began or ended
+  };
+  // The vertices one deformation changed: between the geometry revision it began from and the
+  // one it ended at (or the current one while it runs), only the positions of its moved and
+  // the normals of its shaded vertices changed, so a copy of the mesh taken at any revision in
+  // between is brought up to date by those ranges alone.
+  struct DeformationSpan {
+    uint64_t first_revision = 0;
+    uint64_t last_revision = 0;  // while it runs: the current geometry revision
+    std::vector<Deformation::Run> moved_runs;
+    std::vector<Deformation::Run> shaded_runs;
+  };
+  const Revisions& revisions() const { return revisions_; }
+  // The running deformation's span, or the span of the last deformation that ended.
+  const std::optional<DeformationSpan>& deformation_span() const { return deformation_span_; }
 
  private:
   friend class SessionCommands;
@@ -137,6 +162,8 @@ class Session {
   void set_offset(const glm::dvec3& offset);
   void commit_deformation();
   void cancel_deformation();
+  void geometry_changed();
+  void deformation_began();
 
   // Tools.
   void sweep_step();
@@ -171,6 +198,9 @@ class Session {
   std::optional<Ray> first_ray_;
 
   std::vector<std::string> notices_;  // collected during one apply()
+
+  Revisions revisions_;
+  std::optional<DeformationSpan> deformation_span_;
 };
 
 std::string_view tool_name(Tool tool);
