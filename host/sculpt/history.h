@@ -62,6 +62,10 @@ class History {
   UndoStep take_redo();
   void redone(UndoStep step);
 
+  // Oldest first: the last is the next to undo.
+  const std::deque<UndoStep>& undo_steps() const { return undo_; }
+  // The last is the next to redo.
+  const std::vector<UndoStep>& redo_steps() const { return redo_; }
   size_t undo_count() const { return undo_.size(); }
   size_t redo_count() const { return redo_.size(); }
   size_t bytes() const { return bytes_; }
