@@ -6,6 +6,45 @@ endif()
 if(BALLMOUSE_GUI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ui/CMakeLists.txt)
   add_subdirectory(ui)
 endif()
-file(GLOB BALLMOUSE_SCULPT_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_executable(ballmouse-sculpt ${BALLMOUSE_SCULPT_APP_SOURCES})
-target_link_libraries(ballmouse-sculpt PRIVATE ballmouse_sculpt CLI11::CLI11)
+
+# The command line and the headless path build everywhere; the window's sources only with
+# BALLMOUSE_GUI, and without it no_window.cpp says so to whoever asks for the window.
+set(BALLMOUSE_SCULPT_HEADLESS_SOURCES
+    ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp ${CMAKE_CURRENT_SOURCE_DIR}/headless.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/sculptor_options.cpp)
+file(GLOB BALLMOUSE_SCULPT_GUI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(REMOVE_ITEM BALLMOUSE_SCULPT_GUI_SOURCES ${BALLMOUSE_SCULPT_HEADLESS_SOURCES}
+     ${CMAKE_CURRENT_SOURCE_DIR}/no_window.cpp)
+
+if(NOT BALLMOUSE_GUI)
+  add_executable(ballmouse-sculpt ${BALLMOUSE_SCULPT_HEADLESS_SOURCES}
+                                  ${CMAKE_CURRENT_SOURCE_DIR}/no_window.cpp)
+  target_link_libraries(ballmouse-sculpt PRIVATE ballmouse_sculpt CLI11::CLI11)
+  return()
+endif()
+
+# The bundled demo session, compiled in so that --demo needs no installed data file.
+set(BALLMOUSE_DEMO_LOG ${CMAKE_CURRENT_SOURCE_DIR}/demo/penguin.jsonl)
+set(BALLMOUSE_DEMO_SOURCE ${CMAKE_CURRENT_BINARY_DIR}/demo_session_data.cpp)
+add_custom_command(
+  OUTPUT ${BALLMOUSE_DEMO_SOURCE}
+  COMMAND ${CMAKE_COMMAND} -DINPUT=${BALLMOUSE_DEMO_LOG} -DOUTPUT=${BALLMOUSE_DEMO_SOURCE}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_demo_session.cmake
+  DEPENDS ${BALLMOUSE_DEMO_LOG} ${CMAKE_CURRENT_SOURCE_DIR}/embed_demo_session.cmake
+  COMMENT "Embedding the demo session log")
+
+find_package(glfw3 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+find_package(Threads REQUIRED)
+
+# The window's code is a library, so the input-latency benchmark can drive it with a fake device.
+add_library(ballmouse_sculptor STATIC ${BALLMOUSE_SCULPT_GUI_SOURCES} ${BALLMOUSE_DEMO_SOURCE})
+target_include_directories(ballmouse_sculptor PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(ballmouse_sculptor
+  PUBLIC ballmouse_render ballmouse_ui ballmouse_input ballmouse_sculpt CLI11::CLI11
+  PRIVATE PkgConfig::HIDAPI glfw PkgConfig::EPOXY PkgConfig::IMGUI Threads::Threads)
+
+add_executable(ballmouse-sculpt ${BALLMOUSE_SCULPT_HEADLESS_SOURCES})
+target_link_libraries(ballmouse-sculpt PRIVATE ballmouse_sculptor)

@@ -1,35 +1,28 @@
 // ballmouse-sculpt: sculpting with the ball and mouse. Parses the command line and hands over to
-// the headless path; the interactive sculptor (a window with the 6-DOF device and the mouse)
-// will be the other path.
+// the headless path or to the window.
 #include <CLI/CLI.hpp>
 #include <iostream>
 
 #include "host/app/headless.h"
+#include "host/app/run_sculptor.h"
+#include "host/app/sculptor_options.h"
 
 int main(int argc, char** argv) {
   CLI::App app{
       "ballmouse-sculpt: sculpt a mesh with a 6-DOF device in one hand and the mouse in "
       "the other"};
-  bool headless = false;
-  ballmouse::sculpt::HeadlessOptions options;
-  std::string replay;
-  std::string save;
-  app.add_flag("--headless", headless, "Run without a window: replay a session log");
-  app.add_option("--replay", replay, "Session log to apply (JSON lines)");
-  app.add_option("--save", save, "Write the mesh here afterwards (.obj, .off, .ply or .stl)");
-  app.add_flag("--ascii", options.ascii, "Write PLY, STL or OFF as text instead of binary");
+  ballmouse::app::SculptorOptions options;
+  ballmouse::app::add_sculptor_options(app, options);
   CLI11_PARSE(app, argc, argv);
 
-  if (!headless) {
-    std::cerr << "ballmouse-sculpt: the interactive sculptor is not built yet; use "
-                 "--headless --replay SESSION.jsonl [--save OUT]\n";
-    return 2;
-  }
-  if (replay.empty()) {
+  if (!options.headless) return ballmouse::app::run_sculptor(options);
+  if (!options.replay) {
     std::cerr << "ballmouse-sculpt: --headless needs --replay SESSION.jsonl\n";
     return 2;
   }
-  options.replay = replay;
-  if (!save.empty()) options.save = save;
-  return ballmouse::sculpt::run_headless(options);
+  ballmouse::sculpt::HeadlessOptions headless;
+  headless.replay = *options.replay;
+  headless.save = options.save;
+  headless.ascii = options.ascii;
+  return ballmouse::sculpt::run_headless(headless);
 }

@@ -130,13 +130,8 @@ TEST(Program, ABadLineExitsWithItsNumberAndReason) {
   EXPECT_FALSE(std::filesystem::exists(dir / "x.obj"));
 }
 
-TEST(Program, SaysWhatItCannotDoYet) {
+TEST(Program, HeadlessSaysWhatItNeeds) {
   const testing::TempDir dir;
-  const ProgramRun interactive = run_program(dir, "");
-  EXPECT_EQ(interactive.status, 2);
-  EXPECT_EQ(interactive.err,
-            "ballmouse-sculpt: the interactive sculptor is not built yet; use --headless --replay "
-            "SESSION.jsonl [--save OUT]\n");
   const ProgramRun no_log = run_program(dir, "--headless");
   EXPECT_EQ(no_log.status, 2);
   EXPECT_EQ(no_log.err, "ballmouse-sculpt: --headless needs --replay SESSION.jsonl\n");

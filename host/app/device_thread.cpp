@@ -1,0 +1,44 @@
+#include "host/app/device_thread.h"
+
+#include <GLFW/glfw3.h>
+
+namespace ballmouse::app {
+namespace {
+
+// How long the thread may take to notice that the program quits.
+constexpr std::chrono::milliseconds kStopLatency{100};
+
+}  // namespace
+
+DeviceThread::DeviceThread(std::unique_ptr<input::Source> source)
+    : source_(std::move(source)), thread_([this] { read(); }) {}
+
+DeviceThread::~DeviceThread() {
+  stopping_ = true;
+  thread_.join();
+}
+
+void DeviceThread::take(std::vector<input::InputEvent>& events) {
+  const std::lock_guard lock(mutex_);
+  events.insert(events.end(), std::make_move_iterator(arrived_.begin()),
+                std::make_move_iterator(arrived_.end()));
+  arrived_.clear();
+}
+
+void DeviceThread::read() {
+  std::vector<input::InputEvent> batch;
+  bool more = true;
+  while (more && !stopping_) {
+    more = source_->wait(batch, kStopLatency);
+    if (batch.empty()) continue;
+    {
+      const std::lock_guard lock(mutex_);
+      arrived_.insert(arrived_.end(), std::make_move_iterator(batch.begin()),
+                      std::make_move_iterator(batch.end()));
+    }
+    batch.clear();
+    glfwPostEmptyEvent();
+  }
+}
+
+}  // namespace ballmouse::app

@@ -1,0 +1,361 @@
+#include "host/app/sculptor_app.h"
+
+#include <epoxy/gl.h>
+// epoxy first: GLFW must not include the system's GL header.
+#include <GLFW/glfw3.h>
+
+#include <iostream>
+#include <sstream>
+
+#include "host/app/capture.h"
+#include "host/app/demo_session.h"
+#include "host/app/device_events.h"
+#include "host/app/first_run.h"
+#include "host/app/restore_offer.h"
+#include "host/app/state_directory.h"
+#include "host/sculpt/save_mesh.h"
+
+namespace ballmouse::app {
+namespace {
+
+// A replay as fast as frames allow still draws a frame at least this often.
+constexpr auto kReplayFrameBudget = std::chrono::milliseconds(12);
+// Frames drawn after an input, so that ImGui settles hover and popup state.
+constexpr int kSettleFrames = 2;
+
+sculpt::SessionEvent command(const std::string& name, nlohmann::json arguments) {
+  return {std::nullopt, sculpt::CommandEvent{name, std::move(arguments)}};
+}
+
+}  // namespace
+
+SculptorApp::SculptorApp(const SculptorOptions& options, std::unique_ptr<input::Source> device,
+                         bool keep_latencies)
+    : options_(options), device_source_(std::move(device)), timing_(keep_latencies) {}
+
+SculptorApp::~SculptorApp() = default;
+
+void SculptorApp::request_quit() {
+  quit_ = true;
+  glfwPostEmptyEvent();
+}
+
+int SculptorApp::run() {
+  std::string error;
+  if (!prepare_replay(error) || !start(error)) {
+    std::cerr << "ballmouse-sculpt: " << error << '\n';
+    return 1;
+  }
+  int settle = kSettleFrames;
+  while (!quit_ && !window_.close_requested()) {
+    if (settle > 0 || (replaying() && options_.exit_after_replay))
+      glfwPollEvents();
+    else
+      wait_for_input();
+    timing_.frame_started(Clock::now());
+    const uint64_t revision = document_.revision();
+    route_input();
+    play_replay();
+    sync_viewport();
+    if (autosave_ && !restore_offered_)
+      if (std::string failed = autosave_->update(document_, Clock::now()); !failed.empty())
+        report("recovery file: " + failed, true);
+    if (std::string stopped = document_.take_recording_error(); !stopped.empty())
+      report(stopped, true);
+    draw_frame();
+    settle = document_.revision() != revision ? kSettleFrames : std::max(settle - 1, 0);
+    if (!startup_replay_done_ && !replaying()) finish_startup_replay();
+  }
+  document_.stop_recording();
+  if (autosave_ && !restore_offered_) recovery_.remove();
+  return exit_status_;
+}
+
+bool SculptorApp::prepare_replay(std::string& error) {
+  ReplayLog log;
+  if (options_.replay) {
+    if (!read_replay_file(*options_.replay, log, error)) return false;
+  } else if (options_.demo) {
+    std::istringstream text{std::string(demo_session_log())};
+    if (!read_replay_log(text, "demo", std::filesystem::current_path(), log, error)) return false;
+  } else {
+    return true;
+  }
+  startup_replay_ = std::move(log);
+  return true;
+}
+
+bool SculptorApp::start(std::string& error) {
+  if (!window_.open(options_.size, error)) return false;
+  window_input_.install(window_.handle());
+  const std::optional<std::filesystem::path> state = user_state_directory();
+  std::optional<std::filesystem::path> imgui_settings;
+  if (!options_.scripted() && state) {
+    std::error_code ignored;
+    std::filesystem::create_directories(*state, ignored);
+    imgui_settings = *state / "imgui.ini";
+    ui_state_.show_help = first_interactive_start(*state);
+  }
+  imgui_ = std::make_unique<ImGuiLayer>(window_.handle(), imgui_settings);
+  if (!renew_renderer(error)) return false;
+  if (device_source_) {
+    device_status_.description = device_source_->describe();
+    device_status_.message = "waiting for the device";
+    device_ = std::make_unique<DeviceThread>(std::move(device_source_));
+  } else {
+    device_status_.message = "no 6-DOF device: navigate with the mouse";
+  }
+  open_recovery();
+  if (!start_document(error)) return false;
+  if (recovery_open_)
+    autosave_ = std::make_unique<RecoveryAutosave>(recovery_, document_.revision());
+  return true;
+}
+
+void SculptorApp::open_recovery() {
+  std::optional<std::filesystem::path> folder = options_.recovery_dir;
+  if (!folder && !options_.scripted())
+    if (const std::optional<std::filesystem::path> state = user_state_directory())
+      folder = *state / "recovery";
+  if (!folder) return;
+  std::string error;
+  if (!recovery_.open(*folder, error)) {
+    report(error, false);
+    return;
+  }
+  recovery_open_ = true;
+  if (!recovery_.has_work()) return;
+  if (options_.restore)
+    restore(true);
+  else if (options_.scripted())
+    recovery_.remove();
+  else
+    restore_offered_ = true;
+}
+
+bool SculptorApp::start_document(std::string& error) {
+  if (startup_replay_) {
+    replay_.start(std::move(*startup_replay_), !options_.exit_after_replay, document_,
+                  Clock::now());
+    startup_replay_.reset();
+  } else if (document_.history().empty()) {
+    sync_viewport();
+    const sculpt::ApplyResult made =
+        options_.open
+            ? document_.apply(
+                  command("load", {{"path", std::filesystem::absolute(*options_.open)}}))
+            : document_.apply(command("primitive", {{"shape", "icosphere"}, {"level", 4}}));
+    if (made.kind == sculpt::ApplyResult::Kind::failed) {
+      error = made.message;
+      return false;
+    }
+  }
+  if (options_.record && !document_.start_recording(*options_.record, error)) return false;
+  return true;
+}
+
+void SculptorApp::wait_for_input() {
+  Clock::time_point deadline = replaying() ? replay_.next_due() : Clock::time_point::max();
+  if (autosave_ && !restore_offered_) deadline = std::min(deadline, autosave_->next_due());
+  if (deadline == Clock::time_point::max()) {
+    glfwWaitEvents();
+    return;
+  }
+  const double seconds = std::chrono::duration<double>(deadline - Clock::now()).count();
+  if (seconds > 0.0)
+    glfwWaitEventsTimeout(seconds);
+  else
+    glfwPollEvents();
+}
+
+void SculptorApp::route_input() {
+  std::vector<sculpt::SessionEvent> events;
+  std::vector<WindowInput> inputs;
+  window_input_.take(inputs);
+  for (const WindowInput& input : inputs)
+    pointer_.route(input, ui_wants_mouse(), document_.session(), events);
+
+  std::vector<input::InputEvent> arrived;
+  if (device_) device_->take(arrived);
+  std::vector<Clock::time_point> motion_arrivals;
+  for (const input::InputEvent& event : arrived) {
+    const size_t before = events.size();
+    route_device_event(event, device_status_, events);
+    if (event.kind == input::InputEvent::Kind::motion && events.size() > before)
+      motion_arrivals.push_back(event.time);
+  }
+  // While a replay plays, the log alone drives the document, so that it ends as the log does.
+  if (replaying()) return;
+  for (const sculpt::SessionEvent& event : events)
+    apply_and_report(event);
+  for (const Clock::time_point arrival : motion_arrivals)
+    timing_.motion_applied(arrival);
+}
+
+void SculptorApp::play_replay() {
+  if (!replaying()) return;
+  ReplayDriver::Progress progress = replay_.play(document_, Clock::now(), kReplayFrameBudget);
+  for (const std::string& message : progress.messages)
+    report(message, false);
+  if (!progress.error.empty()) {
+    report(progress.error, true);
+    // A failed startup replay skips --save and the captures: they would show half the work.
+    if (!startup_replay_done_ && options_.exit_after_replay) quit_ = true;
+    startup_replay_done_ = true;
+  } else if (!replaying() && startup_replay_done_) {
+    report("replayed " + replay_.name(), false);
+  }
+}
+
+void SculptorApp::sync_viewport() {
+  if (replaying() || restore_offered_) return;
+  const WindowSize size = window_.window_size();
+  const sculpt::Viewport& viewport = document_.session().chain().viewport;
+  if (size.width <= 0 || size.height <= 0) return;  // minimised
+  if (viewport.width == size.width && viewport.height == size.height) return;
+  apply_and_report({std::nullopt, sculpt::ViewportEvent{size.width, size.height}});
+}
+
+bool SculptorApp::renew_renderer(std::string& error) {
+  renderer_ = std::make_unique<SceneRenderer>();
+  renderer_generation_ = document_.generation();
+  return renderer_->initialize(error);
+}
+
+void SculptorApp::draw_frame() {
+  // The renderer knows the session by its revisions, which a new session starts again at zero.
+  if (renderer_generation_ != document_.generation())
+    if (std::string error; !renew_renderer(error)) report(error, true);
+  imgui_->begin_frame();
+  UiRequests requests;
+  draw_sculptor_ui({document_.session(), device_status_, timing_.stats(), document_.recording()},
+                   ui_state_, requests);
+  RestoreChoice choice = RestoreChoice::undecided;
+  if (restore_offered_) choice = draw_restore_offer(recovery_.directory());
+  imgui_->end_frame();
+
+  const WindowSize framebuffer = window_.framebuffer_size();
+  if (pending_screenshot_) {
+    std::string error;
+    if (write_screenshot(*renderer_, document_.session(), ui_state_.render, framebuffer,
+                         *pending_screenshot_, error))
+      report("screenshot saved to " + pending_screenshot_->string(), false);
+    else
+      report(error, true);
+    pending_screenshot_.reset();
+  } else {
+    renderer_->draw(document_.session(), ui_state_.render, 0, 0, framebuffer.width,
+                    framebuffer.height);
+  }
+  glViewport(0, 0, framebuffer.width, framebuffer.height);
+  imgui_->draw();
+  glfwSwapBuffers(window_.handle());
+  timing_.frame_swapped(Clock::now(), renderer_->last_stats());
+
+  if (choice != RestoreChoice::undecided) restore(choice == RestoreChoice::restore);
+  handle(requests);
+}
+
+void SculptorApp::restore(bool accepted) {
+  restore_offered_ = false;
+  if (!accepted) {
+    recovery_.remove();
+    return;
+  }
+  std::vector<std::string> notices;
+  if (std::string error = recovery_.restore(document_, notices); !error.empty())
+    report(error, true);
+  for (const std::string& notice : notices)
+    report(notice, false);
+  if (notices.empty()) report("restored the last session's work", false);
+}
+
+void SculptorApp::finish_startup_replay() {
+  startup_replay_done_ = true;
+  const WindowSize framebuffer = window_.framebuffer_size();
+  std::string error;
+  if (options_.screenshot && !write_screenshot(*renderer_, document_.session(), ui_state_.render,
+                                               framebuffer, *options_.screenshot, error))
+    report(error, true);
+  if (options_.save) save_mesh(*options_.save);
+  if (options_.turntable &&
+      !write_turntable(*renderer_, document_.session(), ui_state_.render, framebuffer,
+                       *options_.turntable, options_.turntable_frames, error))
+    report(error, true);
+  if (options_.exit_after_replay) quit_ = true;
+}
+
+void SculptorApp::handle(UiRequests& requests) {
+  for (const sculpt::SessionEvent& event : requests.events) {
+    if (replaying()) {
+      report("a replay is playing; the document follows its log", false);
+      break;
+    }
+    apply_and_report(event);
+  }
+  if (requests.open)
+    apply_and_report(command("load", {{"path", std::filesystem::absolute(*requests.open)}}));
+  if (requests.save) save_mesh(*requests.save);
+  if (requests.stop_recording) {
+    document_.stop_recording();
+    report("recording stopped", false);
+  }
+  if (requests.start_recording) {
+    std::string error;
+    if (document_.start_recording(*requests.start_recording, error))
+      report("recording to " + requests.start_recording->string(), false);
+    else
+      report(error, true);
+  }
+  if (requests.replay) {
+    ReplayLog log;
+    std::string error;
+    if (read_replay_file(*requests.replay, log, error))
+      replay_.start(std::move(log), true, document_, Clock::now());
+    else
+      report(error, true);
+  }
+  if (requests.screenshot) pending_screenshot_ = requests.screenshot;
+  if (requests.turntable) {
+    std::string error;
+    if (write_turntable(*renderer_, document_.session(), ui_state_.render,
+                        window_.framebuffer_size(), *requests.turntable, options_.turntable_frames,
+                        error))
+      report("turntable saved to " + requests.turntable->string(), false);
+    else
+      report(error, true);
+  }
+  if (requests.quit) quit_ = true;
+}
+
+void SculptorApp::save_mesh(const std::filesystem::path& path) {
+  // Saving commits a running deformation: as an event, so that the history and a recording
+  // replay to the same document.
+  if (document_.session().deformation()) apply_and_report(command("commit", {}));
+  std::vector<std::string> notices;
+  const std::filesystem::path absolute = std::filesystem::absolute(path);
+  const std::string error =
+      sculpt::save_mesh(document_.session().mesh_arrays(), absolute, {}, notices);
+  for (const std::string& notice : notices)
+    report(notice, false);
+  if (error.empty())
+    report("saved to " + absolute.string(), false);
+  else
+    report("cannot save '" + absolute.string() + "': " + error, true);
+}
+
+void SculptorApp::apply_and_report(const sculpt::SessionEvent& event) {
+  const sculpt::ApplyResult result = document_.apply(event);
+  for (const std::string& notice : result.notices)
+    report(notice, false);
+  if (result.kind != sculpt::ApplyResult::Kind::done) report(result.message, false);
+}
+
+void SculptorApp::report(const std::string& message, bool error) {
+  ui_state_.status = message;
+  // A scripted run has nobody watching the status line.
+  if (error || options_.scripted()) std::cerr << "ballmouse-sculpt: " << message << '\n';
+  if (error && options_.scripted()) exit_status_ = 1;
+}
+
+}  // namespace ballmouse::app

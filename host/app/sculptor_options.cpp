@@ -1,0 +1,95 @@
+#include "host/app/sculptor_options.h"
+
+#include <charconv>
+
+namespace ballmouse::app {
+namespace {
+
+bool parse_dimension(std::string_view text, int& value) {
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  return error == std::errc() && end == text.data() + text.size() && value > 0 && value <= 16384;
+}
+
+void add_device_options(CLI::App& command, SculptorOptions& options) {
+  input::SourceChoice& choice = options.device;
+  CLI::Option* hid =
+      command.add_option("--hid", choice.hid_path, "Read this HID 6-DOF device (/dev/hidrawN)");
+  CLI::Option* serial = command.add_option(
+      "--serial", choice.serial_port,
+      "Read a Spaceball, Magellan or SpaceOrb on this serial port (/dev/ttyS0, /dev/ttyUSB0)");
+  CLI::Option* spacenav =
+      command.add_flag("--spacenav", choice.spacenav, "Read the 6-DOF device through spacenavd");
+  CLI::Option* recording =
+      command
+          .add_option("--device-recording", choice.replay_file,
+                      "Play back a device recording written by `ballmouse record`")
+          ->check(CLI::ExistingFile);
+  CLI::Option* none =
+      command.add_flag("--no-device", options.no_device, "Use no 6-DOF device, only the mouse");
+  command
+      .add_flag("--compressed", choice.serial.compressed,
+                "Ask a Magellan on --serial for the compressed data format")
+      ->needs(serial);
+  hid->excludes(serial)->excludes(spacenav)->excludes(recording)->excludes(none);
+  serial->excludes(spacenav)->excludes(recording)->excludes(none);
+  spacenav->excludes(recording)->excludes(none);
+  recording->excludes(none);
+}
+
+}  // namespace
+
+std::optional<WindowSize> parse_window_size(const std::string& text) {
+  const size_t x = text.find('x');
+  if (x == std::string::npos) return std::nullopt;
+  WindowSize size;
+  const std::string_view view(text);
+  if (!parse_dimension(view.substr(0, x), size.width) ||
+      !parse_dimension(view.substr(x + 1), size.height))
+    return std::nullopt;
+  return size;
+}
+
+void add_sculptor_options(CLI::App& command, SculptorOptions& options) {
+  command.add_flag("--headless", options.headless,
+                   "Run without a window: replay a session log and save the mesh");
+  CLI::Option* replay =
+      command.add_option("--replay", options.replay, "Session log to play (JSON lines)");
+  command.add_option("--save", options.save,
+                     "Write the mesh here after the replay (.obj, .off, .ply or .stl)");
+  command.add_flag("--ascii", options.ascii, "With --headless: text PLY, STL or OFF");
+  command.add_option("--screenshot", options.screenshot,
+                     "Write the final frame's 3D view as PNG after the replay");
+  command.add_flag("--exit-after-replay", options.exit_after_replay,
+                   "Play the replay as fast as frames allow, then save, capture and quit");
+  command
+      .add_option_function<std::string>(
+          "--size",
+          [&options](const std::string& text) {
+            const std::optional<WindowSize> size = parse_window_size(text);
+            if (!size) throw CLI::ValidationError("--size", "expected WxH, e.g. 1280x720");
+            options.size = *size;
+          },
+          "Window size in window pixels, WxH (default 1280x720)")
+      ->type_name("WxH");
+  command.add_option("--record", options.record, "Write the session log here while running");
+  command.add_option("--open", options.open, "Start with this mesh (.obj, .off, .ply or .stl)")
+      ->check(CLI::ExistingFile);
+  command
+      .add_flag("--demo", options.demo,
+                "Play the bundled demo session: a penguin sculpted from a sphere")
+      ->excludes(replay);
+  CLI::Option* turntable = command.add_option(
+      "--turntable", options.turntable,
+      "After the replay, write a turntable of the object as numbered PNGs into this folder");
+  command.add_option("--frames", options.turntable_frames, "Frames of the turntable (default 36)")
+      ->check(CLI::Range(1, 3600))
+      ->needs(turntable);
+  add_device_options(command, options);
+  command.add_option("--recovery-dir", options.recovery_dir,
+                     "Keep the recovery file here instead of the user's state folder (also in "
+                     "scripted runs)");
+  command.add_flag("--restore", options.restore,
+                   "Restore the work of a session that did not end cleanly, without asking");
+}
+
+}  // namespace ballmouse::app

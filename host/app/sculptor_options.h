@@ -1,0 +1,48 @@
+// The command line of ballmouse-sculpt: the headless path's options and the window's.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "host/input/open_source.h"
+
+namespace ballmouse::app {
+
+struct WindowSize {
+  int width = 1280;
+  int height = 720;
+};
+
+struct SculptorOptions {
+  bool headless = false;
+  bool ascii = false;                           // --headless: text PLY/STL/OFF
+  std::optional<std::filesystem::path> replay;  // session log to play
+  std::optional<std::filesystem::path> save;    // mesh written after the replay
+  std::optional<std::filesystem::path> screenshot;
+  bool exit_after_replay = false;
+  WindowSize size;
+  std::optional<std::filesystem::path> record;  // session log written while running
+  std::optional<std::filesystem::path> open;    // mesh to start with
+  bool demo = false;
+  std::optional<std::filesystem::path> turntable;  // folder for a turntable capture
+  int turntable_frames = 36;
+  input::SourceChoice device;
+  bool no_device = false;
+  std::optional<std::filesystem::path> recovery_dir;  // instead of the user's state folder
+  bool restore = false;                               // accept the restore offer without asking
+
+  // Scripted runs never touch the user's recovery file nor show first-run help.
+  bool scripted() const { return replay || demo || exit_after_replay; }
+};
+
+/// Declares every option of ballmouse-sculpt on the command.
+void add_sculptor_options(CLI::App& command, SculptorOptions& options);
+
+/// Reads "WxH" (e.g. "1280x720").
+///
+/// @return the size, or nothing if the text is not two positive integers joined by 'x'
+std::optional<WindowSize> parse_window_size(const std::string& text);
+
+}  // namespace ballmouse::app

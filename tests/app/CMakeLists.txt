@@ -1,0 +1,28 @@
+# ballmouse-sculpt's window as a user runs it, under Xvfb (Mesa's llvmpipe): scripted replays
+# through the GUI path against the headless path, screenshots, the demo, and the recovery file.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+find_program(XVFB_RUN xvfb-run)
+if(NOT XVFB_RUN)
+  message(STATUS "xvfb-run not found: the sculptor's window tests are not registered")
+  set(window_tests "")
+else()
+  set(window_tests replay_gui recovery)
+endif()
+
+foreach(name IN LISTS window_tests)
+  add_test(NAME app.${name}
+           COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24"
+                   ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/${name}_test.py
+                   --program $<TARGET_FILE:ballmouse-sculpt>
+                   --data ${PROJECT_SOURCE_DIR}/tests/sculpt/data
+                   --demo ${PROJECT_SOURCE_DIR}/host/app/demo/penguin.jsonl
+                   --workdir ${CMAKE_CURRENT_BINARY_DIR}/${name})
+  set_tests_properties(app.${name} PROPERTIES LABELS app TIMEOUT 180)
+endforeach()
+
+# The parts of the window's code that need no display, case by case as app.<Suite>.<Case>.
+add_executable(sculptor_parts_test sculptor_parts_test.cpp)
+target_link_libraries(sculptor_parts_test PRIVATE ballmouse_sculptor GTest::gtest GTest::gtest_main)
+set_target_properties(sculptor_parts_test PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+gtest_discover_tests(sculptor_parts_test TEST_PREFIX "app." DISCOVERY_TIMEOUT 30
+                     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} PROPERTIES LABELS app)

@@ -1,0 +1,210 @@
+// The sculptor's parts that need no window: mouse navigation moves the object as the user
+// drags, the view keeps a button pressed in it until it is released, a replay keeps the log's
+// pace, and the recovery file brings a document back exactly.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <sstream>
+
+#include "host/app/document.h"
+#include "host/app/recovery_store.h"
+#include "host/app/replay_driver.h"
+#include "host/app/view_pointer.h"
+#include "host/sculpt/transform_chain.h"
+
+namespace ballmouse::app {
+namespace {
+
+using sculpt::MouseButton;
+
+template <typename Input>
+sculpt::SessionEvent event(Input input) {
+  return {std::nullopt, std::move(input)};
+}
+
+sculpt::SessionEvent command(const std::string& name, nlohmann::json arguments) {
+  return event(sculpt::CommandEvent{name, std::move(arguments)});
+}
+
+Document sphere() {
+  Document document;
+  document.apply(event(sculpt::ViewportEvent{800, 600}));
+  document.apply(command("primitive", {{"shape", "icosphere"}, {"level", 2}}));
+  return document;
+}
+
+// Where a model point appears in the window.
+glm::dvec2 on_screen(const sculpt::Session& session, const glm::dvec3& point) {
+  const sculpt::TransformChain& chain = session.chain();
+  return sculpt::project_to_window(chain.model_to_clip(), chain.viewport, point).position;
+}
+
+WindowInput cursor(double x, double y) {
+  WindowInput input;
+  input.cursor = {x, y};
+  return input;
+}
+
+WindowInput button(WindowInput::Kind kind, MouseButton which) {
+  WindowInput input;
+  input.kind = kind;
+  input.button = which;
+  return input;
+}
+
+// Routes the inputs through the pointer and applies what comes out.
+void drag(Document& document, ViewPointer& pointer, MouseButton which, glm::dvec2 from,
+          glm::dvec2 to) {
+  std::vector<sculpt::SessionEvent> events;
+  pointer.route(cursor(from.x, from.y), false, document.session(), events);
+  pointer.route(button(WindowInput::Kind::press, which), false, document.session(), events);
+  for (const sculpt::SessionEvent& e : events)
+    document.apply(e);
+  for (int step = 1; step <= 4; ++step) {
+    events.clear();
+    const glm::dvec2 at = from + (to - from) * (step / 4.0);
+    pointer.route(cursor(at.x, at.y), false, document.session(), events);
+    for (const sculpt::SessionEvent& e : events)
+      document.apply(e);
+  }
+  events.clear();
+  pointer.route(button(WindowInput::Kind::release, which), false, document.session(), events);
+  for (const sculpt::SessionEvent& e : events)
+    document.apply(e);
+}
+
+TEST(MouseNavigation, LeftDragToTheRightTurnsTheFrontToTheRight) {
+  Document document = sphere();
+  ViewPointer pointer;
+  const glm::dvec2 front_before = on_screen(document.session(), {0.0, 0.0, 1.0});
+  drag(document, pointer, MouseButton::left, {400, 300}, {480, 300});
+  const glm::dvec2 front_after = on_screen(document.session(), {0.0, 0.0, 1.0});
+  EXPECT_GT(front_after.x, front_before.x + 20.0);
+  EXPECT_NEAR(front_after.y, front_before.y, 1.0);
+}
+
+TEST(MouseNavigation, MiddleDragMovesTheCentreWithTheCursorInAnyTool) {
+  Document document = sphere();
+  document.apply(command("tool", {{"tool", "select"}}));
+  ViewPointer pointer;
+  const glm::dvec2 before = on_screen(document.session(), {0.0, 0.0, 0.0});
+  drag(document, pointer, MouseButton::middle, {400, 300}, {460, 260});
+  const glm::dvec2 after = on_screen(document.session(), {0.0, 0.0, 0.0});
+  EXPECT_NEAR(after.x - before.x, 60.0, 3.0);
+  EXPECT_NEAR(after.y - before.y, -40.0, 3.0);
+}
+
+TEST(MouseNavigation, WheelAwayBringsTheObjectNearer) {
+  Document document = sphere();
+  ViewPointer pointer;
+  const glm::dvec2 edge_before = on_screen(document.session(), {1.0, 0.0, 0.0});
+  std::vector<sculpt::SessionEvent> events;
+  WindowInput wheel;
+  wheel.kind = WindowInput::Kind::scroll;
+  wheel.scroll = 2.0;
+  pointer.route(wheel, false, document.session(), events);
+  for (const sculpt::SessionEvent& e : events)
+    document.apply(e);
+  EXPECT_GT(on_screen(document.session(), {1.0, 0.0, 0.0}).x, edge_before.x + 10.0);
+}
+
+TEST(ViewPointer, TheInterfaceGetsThePointerButAViewDragEndsInTheView) {
+  Document document = sphere();
+  ViewPointer pointer;
+  std::vector<sculpt::SessionEvent> events;
+  pointer.route(cursor(10, 10), true, document.session(), events);
+  pointer.route(button(WindowInput::Kind::press, MouseButton::left), true, document.session(),
+                events);
+  EXPECT_TRUE(events.empty()) << "the interface wanted the mouse";
+
+  pointer.route(button(WindowInput::Kind::release, MouseButton::left), true, document.session(),
+                events);
+  pointer.route(cursor(400, 300), false, document.session(), events);
+  pointer.route(button(WindowInput::Kind::press, MouseButton::left), false, document.session(),
+                events);
+  pointer.route(cursor(20, 20), true, document.session(), events);
+  pointer.route(button(WindowInput::Kind::release, MouseButton::left), true, document.session(),
+                events);
+  ASSERT_FALSE(events.empty());
+  EXPECT_TRUE(std::holds_alternative<sculpt::ReleaseEvent>(events.back().input));
+  EXPECT_TRUE(std::holds_alternative<sculpt::PressEvent>(events[1].input));
+}
+
+TEST(ReplayDriver, AtPaceEachEventWaitsForItsTime) {
+  std::istringstream text(
+      "{\"t\":5.0,\"ev\":\"cmd\",\"name\":\"primitive\",\"shape\":\"cube\"}\n"
+      "{\"t\":6.5,\"ev\":\"cmd\",\"name\":\"tool\",\"tool\":\"select\"}\n");
+  ReplayLog log;
+  std::string error;
+  ASSERT_TRUE(read_replay_log(text, "log", {}, log, error)) << error;
+  Document document = sphere();
+  ReplayDriver driver;
+  const auto start = ReplayDriver::Clock::now();
+  driver.start(std::move(log), true, document, start);
+  EXPECT_TRUE(document.history().empty()) << "a replay starts from an empty session";
+
+  driver.play(document, start, std::chrono::milliseconds(10));
+  EXPECT_EQ(document.history().size(), 1u);
+  driver.play(document, start + std::chrono::milliseconds(1400), std::chrono::milliseconds(10));
+  EXPECT_EQ(document.history().size(), 1u);
+  EXPECT_EQ(driver.next_due(), start + std::chrono::milliseconds(1500));
+  driver.play(document, start + std::chrono::milliseconds(1500), std::chrono::milliseconds(10));
+  EXPECT_EQ(document.session().tool(), sculpt::Tool::select);
+  EXPECT_FALSE(driver.active());
+}
+
+TEST(ReplayDriver, ABadLineIsReportedWithItsNumberBeforeAnythingPlays) {
+  std::istringstream text("{\"ev\":\"cmd\",\"name\":\"primitive\",\"shape\":\"cube\"}\n\n{oops\n");
+  ReplayLog log;
+  std::string error;
+  EXPECT_FALSE(read_replay_log(text, "session.jsonl", {}, log, error));
+  EXPECT_EQ(error.rfind("session.jsonl:3: ", 0), 0u) << error;
+}
+
+class RecoveryStoreTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    folder_ = std::filesystem::temp_directory_path() /
+              ("sculptor_recovery_test_" + std::to_string(::getpid()));
+    std::filesystem::remove_all(folder_);
+  }
+  void TearDown() override { std::filesystem::remove_all(folder_); }
+  std::filesystem::path folder_;
+};
+
+TEST_F(RecoveryStoreTest, RestoresTheDocumentWithItsView) {
+  Document work = sphere();
+  work.apply(event(sculpt::MotionEvent{{0, 0, 0, 300, 900, 0}}));
+  work.apply(command("deform", {{"apex", 3}, {"offset", {0.0, 0.2, 0.1}}}));
+  {
+    RecoveryStore store;
+    std::string error;
+    ASSERT_TRUE(store.open(folder_, error)) << error;
+    ASSERT_EQ(store.save(work), "");
+  }
+  RecoveryStore store;
+  std::string error;
+  ASSERT_TRUE(store.open(folder_, error)) << error;
+  ASSERT_TRUE(store.has_work());
+  Document restored;
+  std::vector<std::string> notices;
+  ASSERT_EQ(store.restore(restored, notices), "");
+  EXPECT_TRUE(notices.empty());
+  EXPECT_EQ(restored.session().mesh_arrays().points, work.session().mesh_arrays().points);
+  EXPECT_EQ(restored.session().chain().node, work.session().chain().node);
+  store.remove();
+  EXPECT_FALSE(store.has_work());
+}
+
+TEST_F(RecoveryStoreTest, ASecondSculptorLeavesTheFolderAlone) {
+  RecoveryStore first;
+  RecoveryStore second;
+  std::string error;
+  ASSERT_TRUE(first.open(folder_, error)) << error;
+  EXPECT_FALSE(second.open(folder_, error));
+  EXPECT_NE(error.find("another ballmouse-sculpt"), std::string::npos) << error;
+}
+
+}  // namespace
+}  // namespace ballmouse::app
