@@ -32,8 +32,10 @@ void draw_falloff_picker(const UiInputs& inputs, UiRequests& requests) {
     ImGui::EndCombo();
   }
   const std::array<float, kPlotSamples> samples = sample_falloff(current);
+  // ImGui 1.86's PlotLines takes no negative size: the panel's width comes through the item width.
+  ImGui::SetNextItemWidth(-1.0f);
   ImGui::PlotLines("##falloff plot", samples.data(), kPlotSamples, 0, "f(r), r from 0 to 1", 0.0f,
-                   1.0f, ImVec2(-1.0f, 80.0f));
+                   1.0f, ImVec2(0.0f, 80.0f));
 }
 
 }  // namespace ballmouse::app
