@@ -5,7 +5,12 @@ cd "$(dirname "$0")/.."
 scripts/setup.sh
 cmake --preset default >/dev/null
 cmake --build --preset default --target bench
+# The renderer and window benchmarks need a display: without one they run under Xvfb (llvmpipe).
+display=()
+if [ -z "${DISPLAY:-}" ]; then
+  display=(xvfb-run -a -s '-screen 0 1280x720x24')
+fi
 for program in build/bench/*_bench; do
   echo "== $program"
-  "$program"
+  "${display[@]}" "$program"
 done
