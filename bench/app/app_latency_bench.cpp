@@ -73,6 +73,8 @@ int main(int argc, char** argv) {
   std::printf("arrival to swap: p50 %.2f ms, p99 %.2f ms, max %.2f ms\n",
               percentile(latencies, 0.5), percentile(latencies, 0.99),
               *std::max_element(latencies.begin(), latencies.end()));
+  std::printf("shown by the first frame to start after their arrival: %zu of %zu\n",
+              latencies.size() - app.timing().late_events(), latencies.size());
   std::printf("frame time (last second's average): %.2f ms\n",
               app.timing().stats().frame_ms_average);
   return 0;

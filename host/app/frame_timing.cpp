@@ -24,8 +24,10 @@ void FrameTiming::frame_swapped(Clock::time_point now, const RenderStats& render
   if (!pending_arrivals_.empty())
     stats_.input_latency_ms = milliseconds(now - pending_arrivals_.front());
   if (keep_latencies_)
-    for (const Clock::time_point arrival : pending_arrivals_)
+    for (const Clock::time_point arrival : pending_arrivals_) {
       latencies_.push_back(milliseconds(now - arrival));
+      late_events_ += arrival < previous_frame_start_;
+    }
   pending_arrivals_.clear();
 }
 
