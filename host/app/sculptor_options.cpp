@@ -2,6 +2,8 @@
 
 #include <charconv>
 
+#include "host/tools/source_options.h"
+
 namespace ballmouse::app {
 namespace {
 
@@ -11,29 +13,12 @@ bool parse_dimension(std::string_view text, int& value) {
 }
 
 void add_device_options(CLI::App& command, SculptorOptions& options) {
-  input::SourceChoice& choice = options.device;
-  CLI::Option* hid =
-      command.add_option("--hid", choice.hid_path, "Read this HID 6-DOF device (/dev/hidrawN)");
-  CLI::Option* serial = command.add_option(
-      "--serial", choice.serial_port,
-      "Read a Spaceball, Magellan or SpaceOrb on this serial port (/dev/ttyS0, /dev/ttyUSB0)");
-  CLI::Option* spacenav =
-      command.add_flag("--spacenav", choice.spacenav, "Read the 6-DOF device through spacenavd");
-  CLI::Option* recording =
-      command
-          .add_option("--device-recording", choice.replay_file,
-                      "Play back a device recording written by `ballmouse record`")
-          ->check(CLI::ExistingFile);
+  const std::vector<CLI::Option*> devices =
+      add_source_options(command, options.device, "--device-recording");
   CLI::Option* none =
       command.add_flag("--no-device", options.no_device, "Use no 6-DOF device, only the mouse");
-  command
-      .add_flag("--compressed", choice.serial.compressed,
-                "Ask a Magellan on --serial for the compressed data format")
-      ->needs(serial);
-  hid->excludes(serial)->excludes(spacenav)->excludes(recording)->excludes(none);
-  serial->excludes(spacenav)->excludes(recording)->excludes(none);
-  spacenav->excludes(recording)->excludes(none);
-  recording->excludes(none);
+  for (CLI::Option* device : devices)
+    none->excludes(device);
 }
 
 }  // namespace

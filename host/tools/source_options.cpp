@@ -2,7 +2,8 @@
 
 namespace ballmouse {
 
-void add_source_options(CLI::App& command, input::SourceChoice& choice) {
+std::vector<CLI::Option*> add_source_options(CLI::App& command, input::SourceChoice& choice,
+                                             const std::string& recording_option) {
   CLI::Option* hid =
       command.add_option("--hid", choice.hid_path, "Read this HID device (/dev/hidrawN)");
   CLI::Option* serial = command.add_option(
@@ -10,16 +11,17 @@ void add_source_options(CLI::App& command, input::SourceChoice& choice) {
       "Read a Spaceball, Magellan or SpaceOrb on this serial port (/dev/ttyS0, /dev/ttyUSB0)");
   CLI::Option* spacenav =
       command.add_flag("--spacenav", choice.spacenav, "Read what spacenavd delivers");
-  CLI::Option* replay = command.add_option("--replay", choice.replay_file,
-                                           "Play back a file written by `ballmouse record`");
-  replay->check(CLI::ExistingFile);
+  CLI::Option* recording = command.add_option(recording_option, choice.replay_file,
+                                              "Play back a file written by `ballmouse record`");
+  recording->check(CLI::ExistingFile);
   command
       .add_flag("--compressed", choice.serial.compressed,
                 "Ask a Magellan on --serial for the compressed data format")
       ->needs(serial);
-  hid->excludes(serial)->excludes(spacenav)->excludes(replay);
-  serial->excludes(spacenav)->excludes(replay);
-  spacenav->excludes(replay);
+  hid->excludes(serial)->excludes(spacenav)->excludes(recording);
+  serial->excludes(spacenav)->excludes(recording);
+  spacenav->excludes(recording);
+  return {hid, serial, spacenav, recording};
 }
 
 }  // namespace ballmouse
