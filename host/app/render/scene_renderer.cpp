@@ -156,9 +156,9 @@ void SceneRenderer::draw(const sculpt::Session& session, const RenderSettings& s
 bool SceneRenderer::State::link(std::string& error) {
   surface_program = link_program("surface", kSurfaceVertexShader, kSurfaceFragmentShader, error);
   if (surface_program == 0) return false;
-  element_program = link_program("element", kElementVertexShader, kElementFragmentShader, error);
+  element_program = link_program("element", kElementVertexShader, kMarkFragmentShader, error);
   if (element_program == 0) return false;
-  overlay_program = link_program("overlay", kOverlayVertexShader, kOverlayFragmentShader, error);
+  overlay_program = link_program("overlay", kOverlayVertexShader, kMarkFragmentShader, error);
   return overlay_program != 0;
 }
 

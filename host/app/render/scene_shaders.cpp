@@ -59,19 +59,12 @@ const char* const kElementVertexShader = R"(#version 330 core
 layout(location = 0) in vec3 position;
 uniform mat4 model_to_clip;
 uniform float point_size;
+uniform vec3 element_colour;
+out vec3 vertex_colour;
 void main() {
   gl_Position = model_to_clip * vec4(position, 1.0);
   gl_PointSize = point_size;
-}
-)";
-
-const char* const kElementFragmentShader = R"(#version 330 core
-uniform vec3 element_colour;
-uniform bool round_points;
-out vec4 colour;
-void main() {
-  if (round_points && length(gl_PointCoord - vec2(0.5)) > 0.5) discard;
-  colour = vec4(element_colour, 1.0);
+  vertex_colour = element_colour;
 }
 )";
 
@@ -88,7 +81,7 @@ void main() {
 }
 )";
 
-const char* const kOverlayFragmentShader = R"(#version 330 core
+const char* const kMarkFragmentShader = R"(#version 330 core
 in vec3 vertex_colour;
 uniform bool round_points;
 out vec4 colour;

@@ -16,13 +16,13 @@ inline constexpr unsigned kPointSizeAttribute = 2;  // overlay
 extern const char* const kSurfaceVertexShader;
 extern const char* const kSurfaceFragmentShader;
 
-// The mesh's own vertices and edges in one colour: wireframe and selection, as lines or as
-// round points.
+// The mesh's own vertices and edges in one colour: wireframe and selection.
 extern const char* const kElementVertexShader;
-extern const char* const kElementFragmentShader;
 
 // Markers with their own positions and colours: apex, reference line, centre of rotation.
 extern const char* const kOverlayVertexShader;
-extern const char* const kOverlayFragmentShader;
+
+// Both of the above: unlit, as lines or as round points.
+extern const char* const kMarkFragmentShader;
 
 }  // namespace ballmouse::app
