@@ -10,6 +10,9 @@ import subprocess
 import sys
 import time
 
+sys.path.insert(0, str(pathlib.Path(__file__).parent))
+from checks import Checks  # noqa: E402
+
 parser = argparse.ArgumentParser()
 parser.add_argument("--program", required=True)
 parser.add_argument("--data", required=True, type=pathlib.Path)
@@ -21,15 +24,8 @@ shutil.rmtree(args.workdir, ignore_errors=True)
 args.workdir.mkdir(parents=True)
 environment = dict(os.environ, XDG_STATE_HOME=str(args.workdir / "state"))
 recovery = args.workdir / "recovery"
-failures = []
-checks = 0
+check = Checks()
 
-
-def check(condition, message):
-    global checks
-    checks += 1
-    if not condition:
-        failures.append(message)
 
 
 def run(*options):
@@ -90,7 +86,4 @@ result = run("--recovery-dir", recovery, "--restore", "--exit-after-replay", "--
 check(result.returncode == 0 and fresh.exists() and fresh.read_bytes() != expected,
       f"after a clean exit the work came back again: exit {result.returncode} {result.stderr}")
 
-for failure in failures:
-    print("FAIL:", failure, file=sys.stderr)
-print(f"{checks - len(failures)} passed, {len(failures)} failed")
-sys.exit(1 if failures else 0)
+check.finish()

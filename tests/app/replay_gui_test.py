@@ -10,6 +10,7 @@ import subprocess
 import sys
 
 sys.path.insert(0, str(pathlib.Path(__file__).parent))
+from checks import Checks  # noqa: E402
 from png_image import PngImage  # noqa: E402
 
 parser = argparse.ArgumentParser()
@@ -25,20 +26,13 @@ args.workdir.mkdir(parents=True)
 state = args.workdir / "state"
 state.mkdir()
 environment = dict(os.environ, XDG_STATE_HOME=str(state))
-failures = []
-checks = 0
+check = Checks()
 
 
 def run(*options):
     return subprocess.run([args.program, *map(str, options)], capture_output=True, text=True,
                           env=environment, timeout=120)
 
-
-def check(condition, message):
-    global checks
-    checks += 1
-    if not condition:
-        failures.append(message)
 
 
 def headless_mesh(log, name):
@@ -133,7 +127,4 @@ check(result.returncode != 0 and "display" in result.stderr,
 check(not any(state.iterdir()), f"scripted runs wrote into the state folder: "
       f"{sorted(p.name for p in state.iterdir())}")
 
-for failure in failures:
-    print("FAIL:", failure, file=sys.stderr)
-print(f"{checks - len(failures)} passed, {len(failures)} failed")
-sys.exit(1 if failures else 0)
+check.finish()
