@@ -107,6 +107,31 @@ def kernel_abi():
     return match.group(1)
 
 
+def refresh_package_lists():
+    """Old kernel versions leave the mirror: stale package lists name one that is gone."""
+    update = subprocess.run(["apt-get", "update", "-qq"], capture_output=True, text=True)
+    if update.returncode != 0:
+        print(f"apt-get update failed: {update.stderr.strip()}")
+
+
+def download_package(package, cache):
+    """The .deb of package in cache, downloaded (and once more after refreshing the package
+    lists) if it is not there yet."""
+    for attempt in range(2):
+        debs = sorted(cache.glob(f"{package}_*.deb"))
+        if debs:
+            return debs[-1]
+        if attempt == 1:
+            refresh_package_lists()
+        download = subprocess.run(["apt-get", "download", package], cwd=cache,
+                                  capture_output=True, text=True)
+        debs = sorted(cache.glob(f"{package}_*.deb"))
+        if download.returncode == 0 and debs:
+            return debs[-1]
+    raise Failure(f"cannot download {package} from Debian: "
+                  f"{download.stderr.strip() or download.stdout.strip()}")
+
+
 def fetch_kernel(cache):
     """vmlinuz and the modules of MODULES for the current Debian ABI, unpacked once into the
     cache (never installed) and reused from there."""
@@ -116,23 +141,15 @@ def fetch_kernel(cache):
         print(f"kernel {abi}: cached in {unpacked}")
         return abi, unpacked
     cache.mkdir(parents=True, exist_ok=True)
-    package = f"linux-image-{abi}"
-    debs = sorted(cache.glob(f"{package}_*.deb"))
     started = time.monotonic()
-    if not debs:
-        download = subprocess.run(["apt-get", "download", package], cwd=cache,
-                                  capture_output=True, text=True)
-        debs = sorted(cache.glob(f"{package}_*.deb"))
-        if download.returncode != 0 or not debs:
-            raise Failure(f"cannot download {package} from Debian: "
-                          f"{download.stderr.strip() or download.stdout.strip()}")
+    deb = download_package(f"linux-image-{abi}", cache)
     partial = pathlib.Path(tempfile.mkdtemp(prefix=f"{abi}.partial.", dir=cache))
     members = ["./boot/vmlinuz-" + abi] + [f"./lib/modules/{abi}/kernel/{m}" for m in MODULES]
     tar = subprocess.Popen(["tar", "-x", "-C", str(partial)] + members, stdin=subprocess.PIPE)
-    extract = subprocess.run(["dpkg-deb", "--fsys-tarfile", str(debs[-1])], stdout=tar.stdin)
+    extract = subprocess.run(["dpkg-deb", "--fsys-tarfile", str(deb)], stdout=tar.stdin)
     tar.stdin.close()
     if extract.returncode != 0 or tar.wait() != 0:
-        raise Failure(f"cannot unpack {debs[-1]}")
+        raise Failure(f"cannot unpack {deb}")
     (partial / "boot" / f"vmlinuz-{abi}").rename(partial / "vmlinuz")
     try:
         partial.rename(unpacked)
