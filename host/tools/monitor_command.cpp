@@ -95,11 +95,7 @@ int run_monitor(const MonitorOptions& options) {
 
   install_stop_handlers();
   const auto start = input::Clock::now();
-  const std::optional<input::Clock::time_point> deadline =
-      options.duration
-          ? std::optional(start + std::chrono::duration_cast<input::Clock::duration>(
-                                      std::chrono::duration<double>(*options.duration)))
-          : std::nullopt;
+  const std::optional<input::Clock::time_point> deadline = stop_deadline(start, options.duration);
   const bool live_view = !options.json && isatty(STDOUT_FILENO);
   MonitorView view(std::cout);
   if (!options.json && !live_view) std::printf("source: %s\n", source->describe().c_str());

@@ -53,11 +53,7 @@ int run_record(const RecordOptions& options) {
 
   install_stop_handlers();
   const auto start = input::Clock::now();
-  const std::optional<input::Clock::time_point> deadline =
-      options.duration
-          ? std::optional(start + std::chrono::duration_cast<input::Clock::duration>(
-                                      std::chrono::duration<double>(*options.duration)))
-          : std::nullopt;
+  const std::optional<input::Clock::time_point> deadline = stop_deadline(start, options.duration);
   std::size_t written = 0;
   std::vector<input::InputEvent> events;
   bool more = true;
