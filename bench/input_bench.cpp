@@ -4,7 +4,7 @@
 // Counters p50_us, p99_us and max_us give the spread of the iterations.
 //
 // The serial source reaches the emulator's pty as any user's program does: a pty has no modem
-// lines (host-notes.md 5.3), so the serial port opens it through termios.
+// lines (docs/architecture.md §5.3), so the serial port opens it through termios.
 #include <benchmark/benchmark.h>
 #include <sys/socket.h>
 #include <sys/un.h>

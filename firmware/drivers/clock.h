@@ -1,6 +1,6 @@
 // The system clock and a free-running millisecond counter (Timer0), the bridge's only time base:
 // the report period, the prober's and initializer's waits and the LED patterns all count in it.
-// It does not depend on USB start-of-frame, which simavr never generates (firmware-sim.md 6.2).
+// It does not depend on USB start-of-frame, which simavr never generates (docs/testing.md §5.6.2).
 #pragma once
 
 #include <stdint.h>

@@ -10,7 +10,7 @@ void sleep_unless(bool (*work_waiting)()) {
   if (work_waiting()) {
     sei();
     // simavr 1.6 takes a pending interrupt one instruction late after `sei`; without this the
-    // loop's next `cli` would come first (firmware-sim.md 6.10). One cycle on silicon.
+    // loop's next `cli` would come first (docs/testing.md §5.6.10). One cycle on silicon.
     __asm__ __volatile__("nop");
     return;
   }

@@ -87,7 +87,7 @@ void uart_init() {
   gpio_make_output(kRtsPin, true);
   // Pulled up, an undriven PD7 (no receiver output wired to it) reads de-asserted, never asserted.
   gpio_make_input(kCtsPin, true);
-  // firmware-sim.md 3.3: the 16-bit write puts the high byte first, which simavr needs.
+  // docs/testing.md §5.3.3: the 16-bit write puts the high byte first, which simavr needs.
   UBRR1 = kUbrr9600;
   UCSR1A = 0;
   uart_set_line(LineSetting::spaceball_8n1_xonxoff);

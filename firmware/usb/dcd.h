@@ -2,7 +2,7 @@
 // that touches its registers. The core above it sees no register: bus events come up through
 // dcd_event_get(), and EP0 and the interrupt endpoints are driven through the calls below.
 //
-// Written to run on silicon and in simavr 1.6 alike (firmware-sim.md 7): flags are cleared by
+// Written to run on silicon and in simavr 1.6 alike (docs/testing.md §5.7): flags are cleared by
 // read-modify-write, no interrupt is expected to come back while its flag stays set, endpoints
 // are numbered 1 to 4 at most, single-banked and at most 64 bytes. Nothing here waits on the
 // host: every call returns at once, and the core polls.

@@ -8,7 +8,7 @@ namespace ballmouse {
 namespace {
 
 // PLL lock takes about 100 us (datasheet 6.11); the bound only keeps a dead PLL from hanging
-// start-up. simavr locks at once (firmware-sim.md 6.9).
+// start-up. simavr locks at once (docs/testing.md §5.6.9).
 constexpr uint16_t kPllLockPolls = 20000;
 
 // UECFG1X.EPSIZE codes: 8 << code bytes.
@@ -59,7 +59,7 @@ void dcd_init() {
   for (uint16_t polls = 0; polls < kPllLockPolls && (PLLCSR & 1 << PLOCK) == 0; ++polls) {
   }
   USBCON = 1 << USBE | 1 << OTGPADE;  // clock unfrozen
-  UDCON = 0;                          // full speed; attach does the rest (firmware-sim.md 6.1)
+  UDCON = 0;                          // full speed; attach does the rest (docs/testing.md §5.6.1)
   UDINT = 0;
   UDIEN = 1 << EORSTE | 1 << SUSPE;
   dcd_connect();
@@ -97,7 +97,7 @@ bool dcd_work_pending() {
 bool dcd_setup_get(SetupPacket* setup) {
   select(0);
   if ((UEINTX & 1 << RXSTPI) == 0) return false;
-  // firmware-sim.md 6.9: all eight bytes are read, or the rest would stay in the bank.
+  // docs/testing.md §5.6.9: all eight bytes are read, or the rest would stay in the bank.
   uint8_t* bytes = reinterpret_cast<uint8_t*>(setup);
   for (uint8_t i = 0; i < sizeof(SetupPacket); ++i)
     bytes[i] = UEDATX;
@@ -202,7 +202,7 @@ void dcd_edpt_clear_stall(uint8_t number) {
 }  // namespace ballmouse
 
 // Bus events. Flags are cleared by read-modify-write: simavr keeps UDINT as plain memory, where
-// writing ones would set flags (firmware-sim.md 6.8).
+// writing ones would set flags (docs/testing.md §5.6.8).
 ISR(USB_GEN_vect) {
   using namespace ballmouse;
   const uint8_t saved_endpoint = UENUM;
@@ -229,7 +229,7 @@ ISR(USB_GEN_vect) {
 }
 
 // Endpoint events only wake the main loop, which does the work: the handler turns off the enable
-// whose flag it found, so a flag left set cannot call it again (firmware-sim.md 6.7).
+// whose flag it found, so a flag left set cannot call it again (docs/testing.md §5.6.7).
 ISR(USB_COM_vect) {
   using namespace ballmouse;
   const uint8_t saved_endpoint = UENUM;

@@ -1,5 +1,5 @@
 // A pseudo-terminal made with openpty() (not socat: serial programs lose their first bytes
-// through a socat pair, host-notes.md 5.4), with an optional symlink to its slave side.
+// through a socat pair, docs/architecture.md §5.4), with an optional symlink to its slave side.
 #pragma once
 
 #include <filesystem>

@@ -14,7 +14,7 @@ target_include_directories(ballmouse_input PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE 
 # hidapi is linked by the programs, not here, so tests can put the simulated bridge's
 # test-only hidapi in its place (tests/firmware).
 target_include_directories(ballmouse_input PUBLIC ${HIDAPI_INCLUDE_DIRS})
-# libspnav 1.0 uses sqrt and sincos without linking libm (host-notes.md 6.4).
+# libspnav 1.0 uses sqrt and sincos without linking libm (docs/architecture.md §5.5).
 target_link_libraries(ballmouse_input
   PUBLIC ballmouse_protocol ballmouse_common nlohmann_json::nlohmann_json
   PRIVATE PkgConfig::LIBUSB PkgConfig::LIBSERIALPORT ${SPNAV_LIBRARY} m)

@@ -1,6 +1,6 @@
 // The seam between the HID code and hidapi: enumeration, opening, reading and feature reports,
 // and the report descriptor. hid_hidapi_backend.h is the real one; tests put fakes in its place,
-// since no HID device can be created on the machines that run them (host-notes.md 7.2).
+// since no HID device can be created on the machines that run them (docs/testing.md §8).
 #pragma once
 
 #include <cstdint>

@@ -51,8 +51,8 @@ std::string os_reason(int code) {
   return reason;
 }
 
-// host-notes.md 5.2: libserialport accepts only /dev/<x> with a sysfs class/tty/<x> entry. A
-// symlink elsewhere (a pseudo-terminal's, or one made by hand) is found when named through
+// docs/architecture.md §5.2: libserialport accepts only /dev/<x> with a sysfs class/tty/<x> entry.
+// A symlink elsewhere (a pseudo-terminal's, or one made by hand) is found when named through
 // "/dev/../../.." and its absolute path: open() normalises that to the symlink, and the sysfs
 // lookup walks back up to / and reads the symlink.
 sp_port* find_port(const std::string& name) {
@@ -153,7 +153,8 @@ bool SerialPort::open(const std::string& name) {
   int code = 0;
   if (sp_port* port = find_port(name)) {
     backend_ = LibserialportBackend::open(port, code);
-    // A modem-line ioctl that answers ENOTTY (host-notes.md 5.3) leaves the port to termios.
+    // A modem-line ioctl that answers ENOTTY (docs/architecture.md §5.3) leaves the port to
+    // termios.
     if (backend_ == nullptr && code != ENOTTY) return fail(os_reason(code));
   }
   if (backend_ == nullptr) backend_ = serial::open_termios(name, code);

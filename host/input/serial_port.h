@@ -1,9 +1,10 @@
 // A serial port, with the line settings of the three families (serial-protocols.md 1.1, 2.1,
 // 3.1). Real ports go through libserialport; any other tty, and one that libserialport refuses
 // because a modem-line ioctl answers ENOTTY (a pseudo-terminal from `ballmouse emulate`, socat or
-// tty0tty; some USB-serial drivers: host-notes.md 5.3), through plain termios, with the same
-// settings and no modem lines where it has none. Failures return false and leave the reason, as
-// the OS gave it, in last_error(); the serial source turns it into an error event naming the port.
+// tty0tty; some USB-serial drivers: docs/architecture.md §5.3), through plain termios, with the
+// same settings and no modem lines where it has none. Failures return false and leave the reason,
+// as the OS gave it, in last_error(); the serial source turns it into an error event naming the
+// port.
 #pragma once
 
 #include <memory>

@@ -1,6 +1,6 @@
-// A tty through plain termios: what libserialport does not know or refuses (host-notes.md 5.2,
-// 5.3), such as the pseudo-terminals of `ballmouse emulate`, socat and tty0tty. Such a tty may
-// have no modem lines; setting DTR and RTS is then skipped.
+// A tty through plain termios: what libserialport does not know or refuses (docs/architecture.md
+// §5.2, §5.3), such as the pseudo-terminals of `ballmouse emulate`, socat and tty0tty. Such a tty
+// may have no modem lines; setting DTR and RTS is then skipped.
 #include <fcntl.h>
 #include <poll.h>
 #include <sys/ioctl.h>

@@ -1,6 +1,6 @@
 // Compact adjacency arrays (offsets plus indices) built once per topology: the hot loops of
 // normals, deformation and selection read these instead of circulating the halfedge mesh
-// (sculpting.md 6.5).
+// (docs/sculpting.md §5.3).
 #pragma once
 
 #include <cstddef>

@@ -1,4 +1,4 @@
-// Scene in hand (sculpting.md 1.2, 5): a 6-DOF motion turns and moves the object in eye
+// Scene in hand (docs/sculpting.md §1.2, §4): a 6-DOF motion turns and moves the object in eye
 // coordinates about the current centre of rotation, applied to N. A device's values are
 // velocities (apply_motion_for: value × time); a step (apply_motion: the mouse's navigation and
 // session logs from before the device's values were rates) moves by the values once.

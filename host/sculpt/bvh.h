@@ -1,5 +1,5 @@
 // A bounding volume hierarchy in model coordinates. Motion of the ball changes only N, which
-// leaves model-space bounds valid, so one tree serves every frame (sculpting.md 7); a
+// leaves model-space bounds valid, so one tree serves every frame (docs/sculpting.md §6); a
 // deformation only needs a refit, a topology edit a rebuild.
 #pragma once
 

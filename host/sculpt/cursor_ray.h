@@ -1,5 +1,5 @@
-// The line a 2D cursor fixes in space (sculpting.md 1.3), in model coordinates so that it stays
-// comparable while the object moves.
+// The line a 2D cursor fixes in space (docs/sculpting.md §1.3), in model coordinates so that it
+// stays comparable while the object moves.
 #pragma once
 
 #include <glm/glm.hpp>

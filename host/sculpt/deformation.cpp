@@ -78,7 +78,7 @@ void assign_weights(const Mesh& mesh, const SpatialIndex& index, std::vector<uin
   for (const uint32_t v : drivers)
     r_max = std::max(r_max, glm::length(as_dvec3(points[v]) - apex_rest));
   for (const uint32_t v : drivers) {
-    // r_max = 0: everything at the apex's position moves by A (sculpting.md 1.5).
+    // r_max = 0: everything at the apex's position moves by A (docs/sculpting.md §1.5).
     const double r = r_max > 0.0 ? glm::length(as_dvec3(points[v]) - apex_rest) / r_max : 0.0;
     const auto w = static_cast<float>(falloff_weight(falloff, r));
     if (!mirror) {

@@ -1,4 +1,4 @@
-// Local deformation (paper 4.3, sculpting.md 1.5): t_i = p_i + f(r_i) A over the selection,
+// Local deformation (paper 4.3, docs/sculpting.md §1.5): t_i = p_i + f(r_i) A over the selection,
 // with r_i = |p_i - p_a| / r_max and f(r_i) fixed when the deformation begins, so that changing
 // A costs a multiply-add per vertex, and A = 0 restores the rest positions bit for bit.
 //

@@ -9,7 +9,7 @@ namespace {
 
 double unclamped_weight(Falloff falloff, double r) {
   constexpr double pi = std::numbers::pi;
-  const double u = 1.0 - r;  // Blender's curves are written in u (sculpting.md 3)
+  const double u = 1.0 - r;  // Blender's curves are written in u (docs/sculpting.md §3.1)
   switch (falloff) {
     case Falloff::bell: {
       // Wyvill's soft-object curve: 1 - 22/9 r^2 + 17/9 r^4 - 4/9 r^6.

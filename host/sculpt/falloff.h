@@ -1,4 +1,4 @@
-// The decay functions f(r) of a local deformation, exactly as sculpting.md section 3 defines
+// The decay functions f(r) of a local deformation, exactly as docs/sculpting.md §3.1 defines
 // them: the paper's seven (bell, cusp, single, box, sine, wave, alps) and Blender's
 // proportional-editing curves under their Blender names.
 #pragma once
@@ -33,7 +33,7 @@ inline constexpr std::array<Falloff, 14> kFalloffs = {
 };
 
 /// f(r) in double precision: r is clamped to [0, 1] first and the result to [0, 1] after, so
-/// rounding never leaves the range (sculpting.md 3). f(0) = 1 for every function.
+/// rounding never leaves the range (docs/sculpting.md §3.2). f(0) = 1 for every function.
 double falloff_weight(Falloff falloff, double r);
 
 /// The name used by the session log and the UI: "bell", ..., "inverse-square", ...

@@ -1,4 +1,4 @@
-// Moving the centre of rotation (paper section 5, sculpting.md 1.7): the node origin moves,
+// Moving the centre of rotation (paper section 5, docs/sculpting.md §1.7): the node origin moves,
 // the modelling matrix compensates (M' = N'^-1 N M), and so nothing moves on screen; only the
 // point the ball turns the object about has moved.
 #pragma once

@@ -1,4 +1,4 @@
-// The pinch (sculpting.md 1.6): the apex of a deformation follows the mouse on screen at its
+// The pinch (docs/sculpting.md §1.6): the apex of a deformation follows the mouse on screen at its
 // own depth, whatever the object's distance and orientation.
 #pragma once
 

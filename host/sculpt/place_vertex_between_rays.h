@@ -1,4 +1,4 @@
-// Vertex creation by two rays (paper 4.1, sculpting.md 1.3 and 2): the new vertex is the
+// Vertex creation by two rays (paper 4.1, docs/sculpting.md §1.3 and §2): the new vertex is the
 // midpoint of the closest points of the two cursor lines.
 #pragma once
 
@@ -20,7 +20,7 @@ struct RayPairPlacement {
   double t = 0.0;       // parameter on the second ray
 };
 
-/// Closest points of the lines P(s) = p1 + s d1 and Q(t) = p2 + t d2 (sculpting.md 2).
+/// Closest points of the lines P(s) = p1 + s d1 and Q(t) = p2 + t d2 (docs/sculpting.md §2).
 ///
 /// @param[in] first      ray 1, model coordinates
 /// @param[in] second     ray 2, model coordinates

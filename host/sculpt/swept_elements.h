@@ -1,5 +1,5 @@
-// Sweep selection's geometric query (paper 4.2, sculpting.md 1.4 and 7): which elements passed
-// under the cursor disc between two moments, while both the cursor and the object may have
+// Sweep selection's geometric query (paper 4.2, docs/sculpting.md §1.4 and §6): which elements
+// passed under the cursor disc between two moments, while both the cursor and the object may have
 // moved. Visibility is a separate filter (visibility.h).
 #pragma once
 

@@ -1,4 +1,4 @@
-// The transformation chain of the paper (sculpting.md 1.2): clip = P V N M p, then the
+// The transformation chain of the paper (docs/sculpting.md §1.2): clip = P V N M p, then the
 // homogeneous divide to normalised device coordinates, then the viewport to window pixels.
 // Double precision throughout, so that screen-space checks hold to far below a pixel.
 #pragma once
@@ -56,11 +56,11 @@ WindowPoint project_to_window(const glm::dmat4& model_to_clip, const Viewport& v
 glm::dvec2 window_to_ndc(const Viewport& viewport, const glm::dvec2& window);
 
 /// The NDC translation of a mouse move of window_delta pixels (y down): (2 dx / DX, -2 dy / DY),
-/// the Delta of the pinch and of moving the centre of rotation (sculpting.md 1.6).
+/// the Delta of the pinch and of moving the centre of rotation (docs/sculpting.md §1.6).
 glm::dvec2 window_delta_to_ndc(const Viewport& viewport, const glm::dvec2& window_delta);
 
 /// Applies a pure NDC translation to a clip-space point: (x + dx w, y + dy w, z, w), a shift of
-/// (dx, dy) after the divide (sculpting.md 1.6).
+/// (dx, dy) after the divide (docs/sculpting.md §1.6).
 glm::dvec4 translate_clip(const glm::dvec4& clip, const glm::dvec2& ndc_delta);
 
 }  // namespace ballmouse::sculpt

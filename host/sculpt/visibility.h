@@ -1,6 +1,6 @@
 // What the user can see: an element is visible when it faces the viewer and the line of sight
-// from the near plane to it is not blocked by another face (sculpting.md 7: a ray cast through
-// the same tree). Sweep selection's "visible only" mode and picking use these tests.
+// from the near plane to it is not blocked by another face (docs/sculpting.md §6: a ray cast
+// through the same tree). Sweep selection's "visible only" mode and picking use these tests.
 #pragma once
 
 #include <cstddef>

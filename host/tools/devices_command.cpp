@@ -26,7 +26,7 @@ namespace ballmouse {
 
 namespace {
 
-// libspnav 1.0 connects to this path only (host-notes.md 6.1).
+// libspnav 1.0 connects to this path only (docs/architecture.md §5.5).
 constexpr const char* kSpacenavdSocket = "/var/run/spnav.sock";
 
 struct SerialPortInfo {
@@ -150,7 +150,7 @@ void print_text(const std::vector<input::HidSurveyEntry>& hid,
     if (!port.usb_id.empty()) std::cout << "  (USB " << port.usb_id << ")";
     std::cout << '\n';
   }
-  // libserialport lists no pseudo-terminals (host-notes.md 5.1).
+  // libserialport lists no pseudo-terminals (docs/architecture.md §5.1).
   std::cout << "  (pseudo-terminals, such as `ballmouse emulate`'s, are not listed)\n";
 
   std::cout << "spacenavd\n  " << (spacenavd ? "answers on " : "not running: nothing answers on ")

@@ -655,7 +655,7 @@ TEST(SpaceballDevice, FourThousandAutoZeroParametersApplyAtTheNextReset) {
 }
 
 TEST(SpaceballDevice, FourThousandAlsoTakesTheClassicModeCommand) {
-  // spacenavd sends `\rCB\rMSSV\rk\r` to every Spaceball (host-notes.md 6.2).
+  // spacenavd sends `\rCB\rMSSV\rk\r` to every Spaceball (docs/testing.md §7.2).
   Host host(make_spaceball_device("4000flx"));
   host.power_on();
   host.wait(3 * kSecond);

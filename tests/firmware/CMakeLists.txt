@@ -1,4 +1,4 @@
-# Firmware-in-the-loop tests (firmware-sim.md): the real bridge ELF on simavr's ATmega32U4, the
+# Firmware-in-the-loop tests (docs/testing.md §5): the real bridge ELF on simavr's ATmega32U4, the
 # project's emulated serial devices on USART1 and a simulated USB host; the latency benchmark;
 # and the test-only hidapi backed by the same simulation.
 if(NOT BALLMOUSE_FIRMWARE)

@@ -5,7 +5,7 @@
 //
 // The host polls the IN endpoint after every instruction, so the wait for a real host's next
 // 1 ms poll is left out, as the issue asks; the time a changed report waits for the bank to empty
-// counts. simavr charges no interrupt response or wake-up cycles (firmware-sim.md 6.11), so the
+// counts. simavr charges no interrupt response or wake-up cycles (docs/testing.md §5.6.11), so the
 // figures are 4 to 8 cycles (0.25-0.5 us) better than silicon.
 //
 // Usage: bridge_latency_bench [--seconds N] [model ...]   (default: every model, 20 s each)

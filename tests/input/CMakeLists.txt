@@ -2,7 +2,8 @@
 # "input.<Suite>.<Case>". hidapi is not linked: the sources are tested through their seams, and a
 # test that needs the hidapi API links the simulated bridge's test-only hidapi itself.
 
-# libserialport on a pseudo-terminal needs the modem-line ioctls emulated (host-notes.md 5.3).
+# libserialport on a pseudo-terminal needs the modem-line ioctls emulated
+# (docs/architecture.md §5.3).
 # SerialPort opens a pty through termios without them; only the test of its libserialport path
 # runs with this shim preloaded. No test of a user-facing command preloads anything.
 add_library(pty_ioctl_shim SHARED pty_ioctl_shim.cpp)

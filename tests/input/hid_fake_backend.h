@@ -1,5 +1,5 @@
 // A fake HID system behind the HidBackend seam, since no HID device can be created on the test
-// machines (host-notes.md 7.2): devices that appear and vanish, nodes that open late or refuse
+// machines (docs/testing.md §8): devices that appear and vanish, nodes that open late or refuse
 // this user, reports queued by the test, feature reports kept like the bridge keeps them; and a
 // rescan signal the test raises in place of libusb hot-plug.
 #pragma once

@@ -1,4 +1,4 @@
-// The HID source through the backend seam (host-notes.md 7.2): connecting with the layout from
+// The HID source through the backend seam (docs/testing.md §8): connecting with the layout from
 // the descriptor or the table, decoding, unplug and replug without a restart, re-enumeration on
 // the hot-plug signal and on the timer, nodes that appear late, permission problems, the decay
 // to zero when reports stop (hid.md 5, 8, 10, 11).

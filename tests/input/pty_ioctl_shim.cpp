@@ -1,6 +1,6 @@
 // Test-only LD_PRELOAD library: a pseudo-terminal has no modem lines, so libserialport's
-// sp_open() fails on its TIOCMGET (host-notes.md 5.3). Where the real ioctl() says ENOTTY to one
-// of the four modem-line requests, this answers from a fake set of lines (CTS, DSR and CD
+// sp_open() fails on its TIOCMGET (docs/architecture.md §5.3). Where the real ioctl() says ENOTTY
+// to one of the four modem-line requests, this answers from a fake set of lines (CTS, DSR and CD
 // asserted), so the real libserialport path runs against the emulator's pty.
 #include <dlfcn.h>
 #include <sys/ioctl.h>

@@ -1,6 +1,6 @@
 #!/bin/sh
 # Runs a program in a private mount namespace with a tmpfs over /run, so that a spacenavd it
-# starts can bind its fixed /run/spnav.sock without touching the machine's (host-notes.md 6.1).
+# starts can bind its fixed /run/spnav.sock without touching the machine's (docs/testing.md §7.1).
 # Root needs only a mount namespace; anyone else gets a user namespace around it.
 set -e
 if [ "$(id -u)" -eq 0 ]; then

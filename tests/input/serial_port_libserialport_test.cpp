@@ -1,9 +1,9 @@
 // SerialPort's libserialport path against the emulator's pty. A pty answers ENOTTY to the
 // modem-line ioctls, so libserialport opens it only with libpty_ioctl_shim.so preloaded
-// (host-notes.md 5.3), as ctest runs this program; without the shim the port takes the termios
-// path (serial_port_test.cpp). The one test that preloads anything: it is no user-facing command.
-// The line settings are libserialport's to make and are not checked here (on a pty, libserialport
-// 0.1.1 leaves CRTSCTS clear for the Magellan's RTS/CTS; the termios path sets it).
+// (docs/architecture.md §5.3), as ctest runs this program; without the shim the port takes the
+// termios path (serial_port_test.cpp). The one test that preloads anything: it is no user-facing
+// command. The line settings are libserialport's to make and are not checked here (on a pty,
+// libserialport 0.1.1 leaves CRTSCTS clear for the Magellan's RTS/CTS; the termios path sets it).
 #include <gtest/gtest.h>
 
 #include <cstdlib>

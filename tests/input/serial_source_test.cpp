@@ -1,6 +1,6 @@
 // The serial source against the emulator on a pseudo-terminal in real time, as a user runs it:
-// no preload, so the pty, which has no modem lines (host-notes.md 5.3), is opened through the
-// termios path. Every family is found and initialised, its motion and buttons come out, a port
+// no preload, so the pty, which has no modem lines (docs/architecture.md §5.3), is opened through
+// the termios path. Every family is found and initialised, its motion and buttons come out, a port
 // that closes and comes back is reconnected, and a device that resets is initialised again.
 #include "host/input/serial_source.h"
 

@@ -1,6 +1,6 @@
 // The spacenavd client source against a real spacenavd that reads the emulated Spaceball 4000 FLX
-// on a pty (host-notes.md 6): the motion and buttons the script plays must arrive, spacenavd not
-// running and spacenavd going away must be reported, and the source must connect again.
+// on a pty (docs/testing.md §7): the motion and buttons the script plays must arrive, spacenavd
+// not running and spacenavd going away must be reported, and the source must connect again.
 //
 // spacenavd binds the fixed /run/spnav.sock, so CTest runs this program through
 // run_in_private_run.sh: a private mount namespace with a tmpfs over /run.
@@ -52,7 +52,7 @@ class RemoveScratch : public testing::Environment {
 const testing::Environment* const remove_scratch =
     testing::AddGlobalTestEnvironment(new RemoveScratch);
 
-// spacenavd in the foreground, started from / as host-notes.md 6.1 requires, serving `device`.
+// spacenavd in the foreground, started from / as docs/testing.md §7.1 requires, serving `device`.
 class Spacenavd {
  public:
   explicit Spacenavd(const fs::path& device) {

@@ -53,7 +53,7 @@ std::vector<int16_t> axes_of(const Event& event) {
   return std::vector<int16_t>(event.axes, event.axes + kAxisCount);
 }
 
-// The motion packet verified through spacenavd (host-notes.md 6.3): period 0x0010, then
+// The motion packet verified through spacenavd (docs/testing.md §7.3): period 0x0010, then
 // (100, -200, 300) and (40, -50, 60).
 const std::string kMotion = "D\x00\x10\x00\x64\xff\x38\x01\x2c\x00\x28\xff\xce\x00\x3c\r"s;
 

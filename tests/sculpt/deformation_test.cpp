@@ -1,6 +1,6 @@
-// Local deformation (sculpting.md 1.5): t_i = p_i + f(r_i) A on known meshes, A = 0 restoring
-// the mesh bit for bit, the normals that follow, mirror symmetry, and the deformation as one
-// undoable step of a session.
+// Local deformation (docs/sculpting.md §1.5): t_i = p_i + f(r_i) A on known meshes, A = 0
+// restoring the mesh bit for bit, the normals that follow, mirror symmetry, and the deformation as
+// one undoable step of a session.
 #include "host/sculpt/deformation.h"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,5 @@
-// The decay functions against the definitions and the value table of sculpting.md section 3.
+// The decay functions against the definitions and the value table of docs/sculpting.md §3.1 and
+// §3.3.
 #include "host/sculpt/falloff.h"
 
 #include <gtest/gtest.h>

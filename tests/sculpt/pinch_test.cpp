@@ -1,5 +1,5 @@
-// The pinch (sculpting.md 1.6): after every mouse move the apex projects onto the cursor, at the
-// depth it had, in perspective and orthographic views, whatever the ball did in between.
+// The pinch (docs/sculpting.md §1.6): after every mouse move the apex projects onto the cursor, at
+// the depth it had, in perspective and orthographic views, whatever the ball did in between.
 #include "host/sculpt/pinch.h"
 
 #include <gtest/gtest.h>

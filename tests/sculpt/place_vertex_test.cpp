@@ -1,5 +1,5 @@
-// Vertex creation by two rays (sculpting.md 2): the midpoint of the closest points, the angle and
-// gap reported as quality, near-parallel rays refused; and the create tool in a session.
+// Vertex creation by two rays (docs/sculpting.md §2): the midpoint of the closest points, the
+// angle and gap reported as quality, near-parallel rays refused; and the create tool in a session.
 #include "host/sculpt/place_vertex_between_rays.h"
 
 #include <gtest/gtest.h>

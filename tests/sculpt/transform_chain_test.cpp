@@ -1,6 +1,6 @@
-// The transformation chain, scene in hand (sculpting.md 1.2) and moving the centre of rotation
-// (1.7): the object turns about the centre, moves with the cap, and a moved centre leaves every
-// vertex where it was on screen.
+// The transformation chain, scene in hand (docs/sculpting.md §1.2) and moving the centre of
+// rotation (§1.7): the object turns about the centre, moves with the cap, and a moved centre
+// leaves every vertex where it was on screen.
 #include <gtest/gtest.h>
 
 #include <cmath>

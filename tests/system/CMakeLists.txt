@@ -31,7 +31,7 @@ find_library(SPNAV_LIBRARY spnav REQUIRED)
 find_path(SPNAV_INCLUDE_DIR spnav.h REQUIRED)
 add_executable(spnav_client spnav_client.cpp)
 target_include_directories(spnav_client PRIVATE ${SPNAV_INCLUDE_DIR})
-# libspnav 1.0 uses sqrt and sincos without linking libm (host-notes.md 6.4).
+# libspnav 1.0 uses sqrt and sincos without linking libm (docs/architecture.md §5.5).
 target_link_libraries(spnav_client PRIVATE ${SPNAV_LIBRARY} m)
 set_target_properties(spnav_client PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 

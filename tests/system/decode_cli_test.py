@@ -29,7 +29,7 @@ def magellan_nibbles(value):
     return "".join(table[(word >> shift) & 0xF] for shift in (12, 8, 4, 0))
 
 
-# serial-protocols.md / host-notes.md 6.3: a D packet with period 0x0010.
+# serial-protocols.md / docs/testing.md §7.3: a D packet with period 0x0010.
 spaceball_d = bytes.fromhex("44 0010 0064 ff38 012c 0028 ffce 003c 0d")
 motion = {"type": "motion", "axes": [100, -200, 300, 40, -50, 60],
           "raw": [100, -200, 300, 40, -50, 60], "period": 16}

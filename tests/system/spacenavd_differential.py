@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Differential test against a real peer: Debian's spacenavd reads our emulated Spaceball 4000 FLX
 on a pty, and a libspnav client must receive the same motion and buttons that `ballmouse decode`
-produces from the very bytes the emulator sent (host-notes.md section 6).
+produces from the very bytes the emulator sent (docs/testing.md §7).
 
 spacenavd binds /run/spnav.sock, so it and the client run in a private mount namespace with a
 tmpfs over /run: parallel runs cannot collide and the machine's /run is left alone.

@@ -1,6 +1,6 @@
 // Which vertex ranges a partial upload sends: a deformation's runs of consecutive vertices,
 // merged where the gap between two is small, since one larger glBufferSubData costs less than
-// many small ones (sculpting.md 8).
+// many small ones (docs/sculpting.md §7).
 #pragma once
 
 #include <cstdint>

@@ -1,5 +1,5 @@
 // The decay function f(r) of a deformation: a combo of every falloff and a plot of the chosen
-// one on r in [0, 1] (sculpting.md 3).
+// one on r in [0, 1] (docs/sculpting.md §3.4).
 #include <array>
 
 #include "host/app/ui/ui_parts.h"

@@ -77,7 +77,7 @@ Board::Board(const std::string& elf_path) {
     registry()[avr_] = this;
   }
   avr_init(avr_);
-  // firmware-sim.md 2, step 3: the frequency first; the ELF overrides it only with a .mmcu note.
+  // docs/testing.md §5.2: the frequency first; the ELF overrides it only with a .mmcu note.
   avr_->frequency = kCpuFrequency;
   avr_load_firmware(avr_, &firmware);
   std::free(firmware.flash);
@@ -107,7 +107,7 @@ void Board::release() {
   std::free(avr_);
 }
 
-// firmware-sim.md 5: without these two the simulation sleeps in step with the wall clock.
+// docs/testing.md §5.5: without these two the simulation sleeps in step with the wall clock.
 void Board::apply_run_settings() {
   avr_->sleep = &sleep_without_waiting;
   std::uint32_t flags = 0;

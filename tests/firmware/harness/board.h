@@ -1,8 +1,8 @@
 // The bridge's ATmega32U4 inside simavr: the real firmware ELF loaded and run with the settings
-// of firmware-sim.md 2 and 5 (no wall-clock sleeping, no UART console), simulated time counted in
-// CPU cycles, and the hooks the serial and USB sides of the harness hang on.
+// of docs/testing.md §5.2 and §5.5 (no wall-clock sleeping, no UART console), simulated time
+// counted in CPU cycles, and the hooks the serial and USB sides of the harness hang on.
 //
-// Everything runs on the calling thread (firmware-sim.md 6.12): the harness acts between two
+// Everything runs on the calling thread (docs/testing.md §5.6.12): the harness acts between two
 // instructions, either from the test's own code or from actions scheduled at exact cycles.
 #pragma once
 
@@ -22,7 +22,7 @@ namespace ballmouse::sim {
 
 using Cycles = std::uint64_t;
 
-// The bridge boards run at 16 MHz (firmware-sim.md 2): 16 000 cycles are 1 ms.
+// The bridge boards run at 16 MHz (docs/testing.md §5.2): 16 000 cycles are 1 ms.
 constexpr std::uint32_t kCpuFrequency = 16'000'000;
 constexpr Cycles kCyclesPerMicrosecond = kCpuFrequency / 1'000'000;
 constexpr Cycles kCyclesPerMillisecond = kCpuFrequency / 1'000;

@@ -86,7 +86,7 @@ EnumeratedDevice Enumerator::run(Cycles attach_within) {
   return device_;
 }
 
-// USB 2.0 9.4.6; firmware-sim.md 4.3 step 4: the address takes effect only after the status
+// USB 2.0 9.4.6; docs/testing.md §5.4.3: the address takes effect only after the status
 // stage, so UDADDR.ADDEN must not be set before the host has read the status packet.
 bool Enumerator::address_device() {
   if (!write(set_address(kDeviceAddress), "SET_ADDRESS")) return false;
@@ -134,10 +134,10 @@ void Enumerator::read_configuration() {
   if (!(device_.configuration->attributes & 0x80)) fail("bmAttributes bit 7 is not set");
   for (const InterfaceDescriptor& interface : device_.configuration->interfaces) {
     for (const EndpointDescriptor& endpoint : interface.endpoints) {
-      // firmware-sim.md 6.4, 6.6: endpoints 1-4, at most 64 bytes.
+      // docs/testing.md §5.6.4, §5.6.6: endpoints 1-4, at most 64 bytes.
       const int number = endpoint.address & 0x0F;
       if (number == 0 || number > 4) {
-        fail("endpoint " + std::to_string(number) + " is outside 1-4 (firmware-sim.md 6.4)");
+        fail("endpoint " + std::to_string(number) + " is outside 1-4 (docs/testing.md §5.6.4)");
       }
       if (endpoint.max_packet_size == 0 || endpoint.max_packet_size > 64) {
         fail("endpoint " + std::to_string(number) + " has wMaxPacketSize " +

@@ -1,5 +1,5 @@
 // Enumeration in the order the Linux USB core and usbhid talk to a new full-speed HID device
-// (firmware-sim.md 4.3), with every answer parsed and checked against USB 2.0 chapter 9 and
+// (docs/testing.md §5.4.3), with every answer parsed and checked against USB 2.0 chapter 9 and
 // HID 1.11. What the bridge in particular must answer is in bridge_identity.h.
 #pragma once
 

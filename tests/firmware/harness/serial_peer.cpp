@@ -22,7 +22,7 @@ constexpr std::uint8_t kUsbs1 = 1 << 3;
 
 // How often the device's own clock is advanced while the line is idle.
 constexpr Cycles kServicePeriod = milliseconds(1);
-// firmware-sim.md 3.3: the model always counts a parity bit.
+// docs/testing.md §5.3.3: the model always counts a parity bit.
 constexpr Cycles kModelBitsPerFrame = 11;
 
 bool line_powered(const emulator::Device& device) {
@@ -289,7 +289,7 @@ void SerialPeer::inject(const LineByte& byte) {
   // With the receiver off the byte is on the wire but nobody hears it.
   if (!receiver_enabled()) return;
   avr_raise_irq(avr_io_getirq(board_.avr(), AVR_IOCTL_UART_GETIRQ('1'), UART_IRQ_INPUT), byte.byte);
-  // firmware-sim.md 3.2: RXC (the stop bit) one model frame after the start bit.
+  // docs/testing.md §5.3.2: RXC (the stop bit) one model frame after the start bit.
   if (byte.from_device) {
     device_output_ += static_cast<char>(byte.byte);
     device_output_times_.push_back(board_.now() + frame);
@@ -298,7 +298,7 @@ void SerialPeer::inject(const LineByte& byte) {
 
 void SerialPeer::on_bridge_byte(std::uint8_t byte) {
   sent_by_bridge_.push_back({byte, board_.now()});
-  // firmware-sim.md 3.2: the byte is reported at the UDR1 write, a frame before it is on the
+  // docs/testing.md §5.3.2: the byte is reported at the UDR1 write, a frame before it is on the
   // wire; the device hears it once its stop bit has gone out.
   board_.at(board_.now() + frame_cycles(), [this, byte] {
     if (!device_ || !plugged_ || !powered_) return;

@@ -1,10 +1,10 @@
-// The vintage controller on the bridge's USART1 (firmware-sim.md 3): one of the project's
+// The vintage controller on the bridge's USART1 (docs/testing.md §5.3): one of the project's
 // emulated devices (host/emulator), run in simulated time taken from the cycle counter. It hears
 // every byte the firmware transmits, and its own output goes onto the RX line one byte per
 // frame time, the way a controller sends at its full rate, under the UART model's flow control.
 //
-// Line timing follows the model, not the wire: a frame is 11 bit times (3.3), and a byte the
-// firmware writes to UDR1 reaches the device one frame after the write (3.2).
+// Line timing follows the model, not the wire: a frame is 11 bit times (§5.3.3), and a byte the
+// firmware writes to UDR1 reaches the device one frame after the write (§5.3.2).
 #pragma once
 
 #include <cstdint>

@@ -1,4 +1,4 @@
-// The whole rig of firmware-sim.md: the bridge's chip running the real ELF, an emulated serial
+// The whole rig of docs/testing.md §5: the bridge's chip running the real ELF, an emulated serial
 // device on its USART1 wired by the bridge's pin map, and a USB host. Tests, the latency
 // benchmark and the test-only hidapi drive the bridge through this one object.
 #pragma once

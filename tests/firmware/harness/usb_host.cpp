@@ -31,12 +31,12 @@ constexpr std::uint8_t kRxstpi = 1 << 3;   // UEINTX
 constexpr std::uint8_t kFifocon = 1 << 7;  // UEINTX
 constexpr std::uint8_t kEpen = 1 << 0;     // UECONX
 
-constexpr std::uint8_t kUsbGeneralVector = 10;  // USB_GEN (firmware-sim.md 1)
-// firmware-sim.md 6.4: the model has endpoints 0-4 and aborts the process beyond.
+constexpr std::uint8_t kUsbGeneralVector = 10;  // USB_GEN (docs/testing.md §5.1)
+// docs/testing.md §5.6.4: the model has endpoints 0-4 and aborts the process beyond.
 constexpr std::uint8_t kModelEndpoints = 5;
 constexpr std::size_t kBankSize = 64;  // 6.6
 
-// The model NAKs an IN token while TXINI or FIFOCON is set (firmware-sim.md 4.2).
+// The model NAKs an IN token while TXINI or FIFOCON is set (docs/testing.md §5.4.2).
 bool in_bank_readable(std::uint8_t ueintx) {
   return !(ueintx & kTxini) && !(ueintx & kFifocon);
 }
@@ -108,7 +108,7 @@ void UsbHost::bus_reset() {
   avr_ioctl(board_.avr(), AVR_IOCTL_USB_RESET, nullptr);
 }
 
-// firmware-sim.md 6.1, 6.2: VBUS held on, and the SOF the model does not generate.
+// docs/testing.md §5.6.1, §5.6.2: VBUS held on, and the SOF the model does not generate.
 void UsbHost::frame() {
   avr_t* avr = board_.avr();
   avr->data[kUsbsta] |= kVbus;

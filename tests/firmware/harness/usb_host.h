@@ -1,6 +1,6 @@
-// The USB host, played through simavr's USB ioctls (firmware-sim.md 4): bus resets, control
+// The USB host, played through simavr's USB ioctls (docs/testing.md §5.4): bus resets, control
 // transfers stage by stage with NAK retries, a 1 ms interrupt IN poll like a real host's, and
-// the SOF and VBUS the model lacks (6.1, 6.2).
+// the SOF and VBUS the model lacks (§5.6.1, §5.6.2).
 //
 // The host also watches the firmware's endpoint registers, so that each report it reads carries
 // the cycle at which the firmware made it readable (the bank released), not only the cycle of
@@ -44,7 +44,7 @@ class UsbHost {
 
   explicit UsbHost(Board& board);
 
-  // DETACH cleared: the device pulled D+ up (firmware-sim.md 4.1, USB_IRQ_ATTACH).
+  // DETACH cleared: the device pulled D+ up (docs/testing.md §5.4.1, USB_IRQ_ATTACH).
   bool attached() const { return attached_; }
   int attach_count() const { return attach_count_; }
   int detach_count() const { return detach_count_; }

@@ -1,4 +1,4 @@
-// A test-only hidapi (firmware-sim.md 8): the hidapi 0.13 API of <hidapi/hidapi.h>, backed by
+// A test-only hidapi (docs/testing.md §5.8): the hidapi 0.13 API of <hidapi/hidapi.h>, backed by
 // the real bridge firmware running in simavr with an emulated serial device on its USART1.
 // Link `ballmouse_sim_hidapi` in place of libhidapi-hidraw; the code under test cannot tell
 // the difference at the API level. This header is the part hidapi lacks: how a test sets the
@@ -12,7 +12,7 @@
 //                           magellan-turbo, spaceball5000, spaceorb), or "none"; default 4000flx
 //   BALLMOUSE_SIM_SCRIPT    a JSON-lines script (host/emulator/script.h), times from power-up
 //   BALLMOUSE_SIM_WARM_UP_MS simulated time hid_init() runs after enumerating, default 0
-// hid_init() powers the bridge up, enumerates it the way Linux does (firmware-sim.md 4.3,
+// hid_init() powers the bridge up, enumerates it the way Linux does (docs/testing.md §5.4.3,
 // every descriptor checked) and fails with hid_error(NULL) naming the problem if that fails.
 //
 // Time. Simulated time passes only inside calls that wait, never with the wall clock:
@@ -34,7 +34,7 @@
 // enumerates it once more under a new path ("sim:1", "sim:2", ...).
 //
 // Threads. Every call, hidapi's and these, takes one lock, so that worker threads never touch
-// simavr at once (firmware-sim.md 6.12).
+// simavr at once (docs/testing.md §5.6.12).
 #pragma once
 
 #include <cstdint>

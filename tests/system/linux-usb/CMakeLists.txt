@@ -1,4 +1,4 @@
-# The real Linux USB and HID stack against the bridge firmware (linux-usb-in-qemu.md): the
+# The real Linux USB and HID stack against the bridge firmware (docs/testing.md §6): the
 # simulated bridge served over USB/IP, a stock Debian kernel booted in QEMU that imports it
 # through vhci-hcd, and in that guest evdev, our own HID reader and spacenavd. The kernel is
 # fetched from Debian at test time into a cache outside the build tree.

@@ -71,7 +71,8 @@ std::optional<DeviceRecord> ImportedBridge::import(const std::string& bus_id,
   }
   // USB 2.0 7.1.7.3: a host lets a newly attached device settle before resetting it.
   board.run_until(usb.attached_at() + sim::kConnectDebounce);
-  // vhci-hcd answers the port reset and SET_ADDRESS itself (7.1): the chip gets them here.
+  // vhci-hcd answers the port reset and SET_ADDRESS itself (docs/testing.md §6.7): the chip gets
+  // them here.
   usb.bus_reset();
   board.run_for(sim::kResetRecovery);
   const sim::ControlResult addressed = usb.control_write(sim::set_address(sim::kDeviceAddress));

@@ -1,4 +1,4 @@
-// The simulated bridge as the one device a USB/IP client imports (linux-usb-in-qemu.md 6, 7):
+// The simulated bridge as the one device a USB/IP client imports (docs/testing.md §6.6, §6.7):
 // every URB goes to the simulated ATmega32U4 and its answer comes back as the RET_SUBMIT.
 //
 //  - Control transfers run stage by stage through the harness's USB host, in simulated time.

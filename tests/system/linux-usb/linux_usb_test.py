@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The bridge firmware in front of the real Linux USB and HID stack (linux-usb-in-qemu.md).
+"""The bridge firmware in front of the real Linux USB and HID stack (docs/testing.md §6).
 
 The simulated bridge (the firmware ELF in simavr, an emulated Spaceball 4000 FLX on its USART1)
 is served over USB/IP by linux_usb_bridge_server. A stock Debian kernel, fetched from Debian and
@@ -20,7 +20,7 @@ import sys
 import tempfile
 import time
 
-# linux-usb-in-qemu.md 2: load order, relative to lib/modules/<ABI>/kernel/.
+# docs/testing.md §6.2: load order, relative to lib/modules/<ABI>/kernel/.
 MODULES = [
     "drivers/usb/common/usb-common.ko",
     "drivers/usb/core/usbcore.ko",
@@ -60,7 +60,7 @@ BUTTONS = [0x001, 0x000, 0x040, 0x840, 0x800, 0x000]
 PRO_BUTTON_USAGES = [13, 14, 15, 16, 23, 26, 24, 25, 1, 2, 3, 5, 6, 9, 27]
 DEAD_ZONE = 4  # default_bridge_settings()
 HID_RANGE = 350
-SPNAV_RANGE = 500  # spacenavd rescales absolute axes to +-500 (linux-usb-in-qemu.md 10)
+SPNAV_RANGE = 500  # spacenavd rescales absolute axes to +-500 (docs/testing.md §6.10)
 
 
 def motion_script():
@@ -163,7 +163,7 @@ def fetch_kernel(cache):
 
 def copy_with_libraries(program, rootfs, destination):
     """A dynamic program, without its debug information, and every library ldd names, each
-    library at its own absolute path (linux-usb-in-qemu.md 4)."""
+    library at its own absolute path (docs/testing.md §6.4)."""
     target = rootfs / destination.lstrip("/")
     target.parent.mkdir(parents=True, exist_ok=True)
     run(["strip", "--strip-debug", "-o", str(target), program])
@@ -413,7 +413,7 @@ def check_spacenavd(results, lines, events):
     motion = [e["axes"] for e in got if e.get("type") == "motion"]
     expected = [[int(v * SPNAV_RANGE / HID_RANGE) for v in s] for s in expected_motion(events)]
     compare_motion(results, "spacenavd", expected, motion, 2)
-    # linux-usb-in-qemu.md 10: HID Button usage n arrives as spacenavd button n - 1.
+    # docs/testing.md §6.10: HID Button usage n arrives as spacenavd button n - 1.
     want = distinct([0] + [usage_mask(m) for m in expected_buttons(events)])
     buttons = distinct([0] + [e["mask"] for e in got if e.get("type") == "buttons"])
     results.check("spacenavd: the buttons", buttons == want, f"expected {want}, got {buttons}")

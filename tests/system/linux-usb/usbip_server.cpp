@@ -1,6 +1,6 @@
 // linux_usb_bridge_server: the simulated bridge (the real firmware ELF in simavr, an emulated
 // serial device on USART1) offered over USB/IP on 127.0.0.1, for a QEMU guest's vhci-hcd
-// (linux-usb-in-qemu.md). Simulated time follows the wall clock; a control transfer, done at once
+// (docs/testing.md §6). Simulated time follows the wall clock; a control transfer, done at once
 // in simulated time, may put it a few milliseconds ahead.
 //
 // A second port takes one-line commands from the guest's tests, answered "ok" or "error ...":

@@ -1,4 +1,4 @@
-// The USB/IP messages vhci-hcd exchanges with a device server (linux-usb-in-qemu.md 6): every
+// The USB/IP messages vhci-hcd exchanges with a device server (docs/testing.md §6.6): every
 // header field big-endian, the SETUP packet inside CMD_SUBMIT as on the bus, payloads raw.
 #pragma once
 
@@ -12,7 +12,7 @@ namespace ballmouse::usbip {
 
 constexpr std::uint16_t kVersion = 0x0111;
 
-// Operation codes before the socket is handed to vhci-hcd (6.1). The device list is not
+// Operation codes before the socket is handed to vhci-hcd (§6.6.1). The device list is not
 // offered: the guest's attach helper imports "1-1" directly.
 constexpr std::uint16_t kOpRequestImport = 0x8003;
 constexpr std::uint16_t kOpReplyImport = 0x0003;
@@ -20,7 +20,7 @@ constexpr std::size_t kOpHeaderSize = 8;
 constexpr std::size_t kBusIdSize = 32;
 constexpr std::size_t kDeviceRecordSize = 312;
 
-// URB commands after the import (6.2); every header is 48 bytes.
+// URB commands after the import (§6.6.2); every header is 48 bytes.
 constexpr std::uint32_t kCmdSubmit = 1;
 constexpr std::uint32_t kCmdUnlink = 2;
 constexpr std::uint32_t kRetSubmit = 3;

@@ -1,5 +1,5 @@
 /* usbip_attach HOST PORT BUSID VHCI_PORT: imports BUSID from the USB/IP server at HOST:PORT and
- * hands the connection to vhci-hcd's port VHCI_PORT (linux-usb-in-qemu.md 6.1, 6.3), instead of
+ * hands the connection to vhci-hcd's port VHCI_PORT (docs/testing.md §6.6.1, §6.6.3), instead of
  * Debian's usbip, which needs libudev. Exits 0 once the kernel has the device, 1 otherwise, with
  * the reason on stderr. Statically linked for the test guest. */
 #include <arpa/inet.h>

@@ -1,5 +1,5 @@
 #!/bin/sh
-# /init of the test guest (linux-usb-in-qemu.md 3): loads the USB/IP, HID and network modules,
+# /init of the test guest (docs/testing.md §6.3): loads the USB/IP, HID and network modules,
 # attaches the simulated bridge through vhci-hcd and runs each check's programs. It judges
 # nothing: every check's output goes to the console between "@@begin NAME" and "@@end NAME",
 # and the host compares it with what the emulated ball sent. The kernel command line gives
@@ -106,7 +106,7 @@ cat /tmp/monitor.txt
 end monitor
 
 # 4. spacenavd with no configuration, and a libspnav client. The ball stays still until the
-# client has connected (libspnav's connect race, linux-usb-in-qemu.md 10).
+# client has connected (libspnav's connect race, docs/testing.md §6.10).
 begin spacenavd
 (cd / && exec spacenavd -d -v -l /tmp/spacenavd.log) &
 daemon=$!
