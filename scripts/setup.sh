@@ -13,6 +13,7 @@ packages=(
   libglfw3-dev libepoxy-dev libimgui-dev libstb-dev
   # tests and benchmarks
   libgtest-dev libbenchmark-dev spacenavd libspnav-dev
+  git  # docs.citations reads the tracked files
   xvfb xauth mesa-utils
   # the Linux USB/HID test: a Debian kernel booted under QEMU (the kernel itself is fetched
   # at test time by tests/system/linux-usb)

@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """The decay-function plots of docs/sculpting.md §3.4: docs/plots/decay_plots.py, run as a user
-runs it against the built ballmouse-sculpt, draws exactly the committed docs/images/decay-*.png,
-and the values the program computed equal the table of docs/sculpting.md §3.3 at its sample
-points (r = 0, 0.25, 0.5, 0.75, 1)."""
+runs it against the built ballmouse-sculpt, draws the committed docs/images/decay-*.png pixel for
+pixel, and the values the program computed equal the table of docs/sculpting.md §3.3 at its
+sample points (r = 0, 0.25, 0.5, 0.75, 1)."""
 import argparse
 import importlib.util
 import pathlib
@@ -11,10 +11,26 @@ import shutil
 import subprocess
 import sys
 import tempfile
+import zlib
 
 # The tally the app tests keep: every check counts, failures are listed, then "N passed, N failed".
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1] / "app"))
 from checks import Checks  # noqa: E402
+
+
+def pixels(path):
+    """The image's header and its uncompressed rows, so that another zlib's bytes still match."""
+    data = path.read_bytes()
+    header, rows, at = b"", b"", 8
+    while at < len(data):
+        length = int.from_bytes(data[at:at + 4], "big")
+        kind, body = data[at + 4:at + 8], data[at + 8:at + 8 + length]
+        if kind == b"IHDR":
+            header = body
+        elif kind == b"IDAT":
+            rows += body
+        at += 12 + length
+    return header, zlib.decompress(rows)
 
 
 def value_table(doc):
@@ -54,7 +70,7 @@ def main():
           f"one plot per function: drawn {drawn}, committed {committed}")
     for name in committed:
         fresh = work / "images" / name
-        check(fresh.is_file() and fresh.read_bytes() == (root / "docs/images" / name).read_bytes(),
+        check(fresh.is_file() and pixels(fresh) == pixels(root / "docs/images" / name),
               f"{name} differs from what the program draws: regenerate it with "
               "docs/plots/decay_plots.py (docs/sculpting.md §3.4)")
 
