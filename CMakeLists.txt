@@ -35,6 +35,7 @@ include(CTest)
 
 add_subdirectory(protocol)
 add_subdirectory(host)
+include(cmake/Install.cmake)
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()

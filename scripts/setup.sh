@@ -14,6 +14,8 @@ packages=(
   # tests and benchmarks
   libgtest-dev libbenchmark-dev spacenavd libspnav-dev
   xvfb xauth mesa-utils
+  # the man pages, completion, install and .deb tests (cpack's shlibdeps needs file and dpkg-dev)
+  man-db bash-completion desktop-file-utils file dpkg-dev lintian
   # the Linux USB/HID test: a Debian kernel booted under QEMU (the kernel itself is fetched
   # at test time by tests/system/linux-usb)
   qemu-system-x86 busybox-static
