@@ -72,6 +72,8 @@ if(TARGET ballmouse-sculpt)
           DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
 endif()
 foreach(program IN LISTS programs)
+  # Debian's hardening: every symbol bound at start, so the whole relocation table is read-only.
+  target_link_options(${program} PRIVATE LINKER:-z,now)
   install(TARGETS ${program} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
   install(FILES ${doc_build}/${program}.1.gz DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
   install(FILES ${PROJECT_SOURCE_DIR}/host/completion/${program}
