@@ -73,7 +73,7 @@ class Spread {
   std::vector<double> samples_;
 };
 
-// A `D` packet of the Spaceball (serial-protocols.md 1.4), different every time.
+// A `D` packet of the Spaceball (docs/protocols.md §1.4), different every time.
 std::string spaceball_motion_packet(int serial) {
   const auto value = static_cast<std::uint16_t>(100 + serial % 1000);
   const std::uint8_t payload[14] = {0x00,

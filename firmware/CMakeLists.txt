@@ -10,8 +10,8 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 add_compile_options(-Wall -Wextra -Werror -mrelax)
 add_link_options(-mrelax)
 # Link-time optimisation across the firmware and protocol/: it inlines the small calls of the
-# per-packet path (hid.md 6.5 gives 100 us from a packet's end to its report) and takes about
-# 2 KiB less flash than separate objects.
+# per-packet path (docs/bridge.md §5 allows 100 us from a packet's end to its report) and takes
+# about 2 KiB less flash than separate objects.
 set(CMAKE_INTERPROCEDURAL_OPTIMIZATION ON)
 
 set(BALLMOUSE_BOARD pro_micro CACHE STRING "Board the firmware is built for")

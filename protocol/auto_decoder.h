@@ -1,5 +1,5 @@
 // `--protocol auto`: runs the three family decoders side by side until one completes a
-// signature packet (serial-protocols.md 8.3), then follows that family alone.
+// signature packet (docs/protocols.md §8.3), then follows that family alone.
 #pragma once
 
 #include "magellan_decoder.h"

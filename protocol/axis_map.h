@@ -1,4 +1,4 @@
-// Wire order to canonical frame (serial-protocols.md 5): for each canonical axis, the wire
+// Wire order to canonical frame (docs/protocols.md §5): for each canonical axis, the wire
 // index it comes from and a sign. Configurable at run time, since some defaults are inferred.
 #pragma once
 

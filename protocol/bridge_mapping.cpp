@@ -7,13 +7,14 @@ namespace {
 
 constexpr int kFirstRotationAxis = 3;
 
-// hid.md 6.4: keys 1-4, Esc, Ctrl, Alt, Shift, Menu, Fit, Top, Right, Front, Roll, Rotate lock.
+// docs/bridge.md §4.3: keys 1-4, Esc, Ctrl, Alt, Shift, Menu, Fit, Top, Right, Front, Roll, Rotate
+// lock.
 constexpr uint8_t kSpaceMouseProUsageOfSerialButton[] = {13, 14, 15, 16, 23, 26, 24, 25,
                                                          1,  2,  3,  5,  6,  9,  27};
 constexpr int kSpaceMouseProMappedButtons =
     sizeof(kSpaceMouseProUsageOfSerialButton) / sizeof(kSpaceMouseProUsageOfSerialButton[0]);
 
-constexpr uint16_t kPickButtonBit = 1 << 7;    // serial button 8 (serial-protocols.md 6)
+constexpr uint16_t kPickButtonBit = 1 << 7;    // serial button 8 (docs/protocols.md §6)
 constexpr uint16_t kRightButtonBit = 1 << 10;  // serial button 11, 3003 Right
 
 uint16_t magnitude(int16_t value) {
@@ -35,8 +36,8 @@ int16_t scale_axis(AxisScale scale, uint8_t dead_zone, uint16_t sensitivity, int
   return value < 0 ? static_cast<int16_t>(-clamped) : clamped;
 }
 
-// hid.md 7, written out rather than as an AxisMap table, which the AVR would copy into RAM.
-// Clamping to +-350 came first, so the negations cannot overflow.
+// docs/bridge.md §4.1, written out rather than as an AxisMap table, which the AVR would copy into
+// RAM. Clamping to +-350 came first, so the negations cannot overflow.
 void canonical_to_hid_frame(const int16_t canonical[kAxisCount], int16_t hid_axes[kAxisCount]) {
   hid_axes[kHidX] = canonical[0];
   hid_axes[kHidY] = static_cast<int16_t>(-canonical[2]);

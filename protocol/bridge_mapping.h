@@ -2,11 +2,12 @@
 // motion and buttons event, and that host tests use to predict the bridge's reports.
 //
 // Motion, per axis, in this order (map_motion):
-//  1. scale the canonical value from the family's native range to HID units (hid.md 6.4);
+//  1. scale the canonical value from the family's native range to HID units (docs/bridge.md §4.2);
 //  2. dead zone: a scaled magnitude <= settings.dead_zone reads as 0 (before sensitivity, so the
 //     dead zone is a fixed deflection of the cap whatever the sensitivity);
 //  3. sensitivity (8.8 fixed point), then clamp to +-350, the declared logical range;
-//  4. canonical to HID frame (hid.md 7): X = tx, Y = -tz, Z = -ty, Rx = rx, Ry = -rz, Rz = -ry;
+//  4. canonical to HID frame (docs/bridge.md §4.1): X = tx, Y = -tz, Z = -ty, Rx = rx, Ry = -rz, Rz
+//  = -ry;
 //  5. the user's source and sign per HID axis (settings.axis_map);
 //  6. dominant axis, when on: only the axis of largest magnitude keeps its value (the lowest
 //     index wins a tie).
@@ -34,7 +35,7 @@ struct AxisScale {
 };
 
 // The scale for canonical axis 0-5 (tx..rz) of a family, chosen so the end of the family's
-// native range (serial-protocols.md) lands on 350:
+// native range (docs/protocols.md) lands on 350:
 //
 // | family               | axes        | native end            | scale       | native end gives |
 // |----------------------|-------------|-----------------------|-------------|------------------|
@@ -53,21 +54,21 @@ void map_motion(const BridgeSettings& settings, Family family, const int16_t can
                 int16_t hid_axes[kAxisCount]);
 
 // The Button usages (bit n - 1 = usage n) for a decoder's button mask (bit k - 1 = serial
-// button k, serial-protocols.md 6):
+// button k, docs/protocols.md §6):
 //  - spacemouse-pro: serial button k becomes the k-th of the SpaceMouse Pro usages 13, 14, 15,
-//    16, 23, 26, 24, 25, 1, 2, 3, 5, 6, 9, 27 (hid.md 6.4); serial button 16 has none;
+//    16, 23, 26, 24, 25, 1, 2, 3, 5, 6, 9, 27 (docs/bridge.md §4.3); serial button 16 has none;
 //  - generic: serial button k becomes usage k.
 // On the 3003 and 3003C the Right button (11) also sets pick (8), so pick is dropped while
-// Right is pressed and one press gives one HID button (hid.md 6.4). The decoders report both
-// bits; this map is where the bridge merges them.
+// Right is pressed and one press gives one HID button (docs/bridge.md §4.3). The decoders report
+// both bits; this map is where the bridge merges them.
 uint32_t map_buttons(Personality personality, Model model, uint16_t serial_mask);
 
 // Report 3 for a decoder's button mask: encode_button_report of map_buttons. Returns the length.
 size_t map_button_report(Personality personality, Model model, uint16_t serial_mask,
                          uint8_t report[kMaxInputReportLength]);
 
-// The keep-alive change of hid.md 6.5, for every other report while the cap is off-centre: one
-// LSB added to every non-zero axis, subtracted instead at +350 and at -1, so that an axis never
+// The keep-alive change of docs/bridge.md §5, for every other report while the cap is off-centre:
+// one LSB added to every non-zero axis, subtracted instead at +350 and at -1, so that an axis never
 // leaves the range nor reads 0 (the host takes all-zero axes for the end of a movement).
 void apply_keep_alive(int16_t hid_axes[kAxisCount]);
 

@@ -7,18 +7,18 @@
 // | offset | size | field          | values                                                    |
 // |--------|------|----------------|-----------------------------------------------------------|
 // | 0      | 1    | version        | 1                                                         |
-// | 1      | 1    | personality    | 0 spacemouse-pro, 1 generic (hid.md 6.1)                  |
-// | 2      | 1    | Pro USB ID     | 0 256F:C631, 1 046D:C62B; used only by spacemouse-pro, but |
-// |        |      |                | kept under generic so switching back restores it          |
-// | 3-8    | 6    | axis source    | for HID axis X, Y, Z, Rx, Ry, Rz in turn: the HID-frame   |
-// |        |      |                | axis 0-5 (same order) it takes its value from             |
-// | 9      | 1    | axis signs     | bit i set: HID axis i is negated; bits 6-7 are 0          |
-// | 10-11  | 2    | sensitivity    | unsigned 8.8 fixed point, 0x0010 (1/16) to 0x1000 (16.0)  |
-// | 12     | 1    | dead zone      | 0-100, in HID units of the +-350 range                    |
-// | 13     | 1    | dominant axis  | 0 off, 1 on                                               |
-// | 14     | 1    | report period  | 4-64 ms                                                   |
-// | 15     | 1    | keep-alive     | 0 off, 1 on (hid.md 6.5)                                  |
-// | 16-17  | 2    | CRC            | CRC-16/CCITT-FALSE of bytes 0-15                          |
+// | 1      | 1    | personality    | 0 spacemouse-pro, 1 generic (docs/bridge.md §1) | | 2      | 1
+// | Pro USB ID     | 0 256F:C631, 1 046D:C62B; used only by spacemouse-pro, but | |        |      |
+// | kept under generic so switching back restores it          | | 3-8    | 6    | axis source    |
+// for HID axis X, Y, Z, Rx, Ry, Rz in turn: the HID-frame   | |        |      |                |
+// axis 0-5 (same order) it takes its value from             | | 9      | 1    | axis signs     |
+// bit i set: HID axis i is negated; bits 6-7 are 0          | | 10-11  | 2    | sensitivity    |
+// unsigned 8.8 fixed point, 0x0010 (1/16) to 0x1000 (16.0)  | | 12     | 1    | dead zone      |
+// 0-100, in HID units of the +-350 range                    | | 13     | 1    | dominant axis  | 0
+// off, 1 on                                               | | 14     | 1    | report period  | 4-64
+// ms                                                   | | 15     | 1    | keep-alive     | 0 off,
+// 1 on (docs/bridge.md §5)                                  | | 16-17  | 2    | CRC            |
+// CRC-16/CCITT-FALSE of bytes 0-15                          |
 //
 // CRC-16/CCITT-FALSE: polynomial 0x1021, initial value 0xFFFF, no reflection, no final XOR
 // ("123456789" gives 0x29B1). Computed bit by bit: no table in the MCU's RAM.
@@ -39,10 +39,10 @@ namespace ballmouse {
 
 constexpr uint8_t kBridgeSettingsVersion = 1;
 constexpr size_t kBridgeSettingsLength = 18;
-// A feature report payload is at most 63 bytes behind its ID (hid.md 6.2).
+// A feature report payload is at most 63 bytes behind its ID (docs/bridge.md §2).
 static_assert(kBridgeSettingsLength <= 63, "settings record too long for its feature report");
 
-// The USB ID spacemouse-pro enumerates with (hid.md 6.1).
+// The USB ID spacemouse-pro enumerates with (docs/bridge.md §1).
 enum class ProUsbId : uint8_t {
   pro_wireless_256f_c631,  // SpaceMouse Pro Wireless, cabled: the default
   pro_wired_046d_c62b,     // SpaceMouse Pro, wired: the ID the jfedor2 adapters use
@@ -63,8 +63,8 @@ constexpr uint8_t kReportPeriodMaxMs = 64;
 struct BridgeSettings {
   Personality personality;
   ProUsbId pro_usb_id;
-  // HID axis i = sign[i] * (HID-frame axis source[i]), applied after the frame of hid.md 7.
-  // Sources need not be a permutation: one source may feed several axes.
+  // HID axis i = sign[i] * (HID-frame axis source[i]), applied after the frame of
+  // docs/bridge.md §4.1. Sources need not be a permutation: one source may feed several axes.
   AxisMap axis_map;
   uint16_t sensitivity;  // 8.8 fixed point; kSensitivityOne is 1.0
   uint8_t dead_zone;     // HID units: |value| <= dead_zone reads as 0
@@ -90,7 +90,7 @@ enum class SettingsError : uint8_t {
 };
 
 // spacemouse-pro as 256F:C631, identity signs and sources, sensitivity 1.0, dead zone 4 (1.1 %
-// of the range), dominant axis off, one report every 8 ms (hid.md 6.5), keep-alive on.
+// of the range), dominant axis off, one report every 8 ms (docs/bridge.md §5), keep-alive on.
 constexpr BridgeSettings default_bridge_settings() {
   return BridgeSettings{Personality::spacemouse_pro,
                         ProUsbId::pro_wireless_256f_c631,

@@ -1,5 +1,5 @@
 // The one output type of every decoder in protocol/: motion, buttons, device, error, reset and
-// echo events, as serial-protocols.md section 8.1 defines them.
+// echo events, as docs/protocols.md §8.1 defines them.
 //
 // Freestanding C++14: no heap, exceptions, RTTI or STL (this header is compiled by avr-g++ for
 // the bridge and by g++ for the host).
@@ -12,7 +12,7 @@ namespace ballmouse {
 
 enum class Family : uint8_t { unknown, spaceball, magellan, spaceorb };
 
-// Models of serial-protocols.md section 7; model_name() gives the normative spelling.
+// Models of docs/protocols.md §7; model_name() gives the normative spelling.
 enum class Model : uint8_t {
   unknown,
   sb1003,
@@ -36,7 +36,7 @@ enum class EventType : uint8_t { motion, buttons, device, error, reset, echo };
 
 enum class ErrorCode : uint8_t {
   none,
-  // Malformed input (serial-protocols.md 8.2): counted, one error event, resynchronise.
+  // Malformed input (docs/protocols.md §8.2): counted, one error event, resynchronise.
   packet_too_long,
   bad_length,
   bad_escape,
@@ -62,13 +62,13 @@ constexpr int kAxisCount = 6;
 struct Event {
   EventType type;
 
-  // motion: canonical frame (serial-protocols.md 5) and wire order after offset removal.
+  // motion: canonical frame (docs/protocols.md §5) and wire order after offset removal.
   int16_t axes[kAxisCount];
   int16_t raw[kAxisCount];
   uint16_t period;  // Spaceball D period field, 1/16 ms, when has_period
   bool has_period;
 
-  // buttons: bit 0 = button 1 (serial-protocols.md 6).
+  // buttons: bit 0 = button 1 (docs/protocols.md §6).
   uint16_t mask;
 
   // device: every field known at this moment. reset: the family that reset.

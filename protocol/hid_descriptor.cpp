@@ -49,7 +49,7 @@ constexpr uint8_t kAbsolute = 0x00;
 // Padding as real devices write it: Constant, Variable, Absolute.
 constexpr uint8_t kPadding = kConstant | kVariable | kAbsolute;
 
-// Usage pages and usages (HID Usage Tables; hid.md 1).
+// Usage pages and usages (HID Usage Tables; docs/hid-devices.md §1).
 constexpr uint8_t kGenericDesktopPage = 0x01;
 constexpr uint8_t kLedPage = 0x08;
 constexpr uint8_t kButtonPage = 0x09;
@@ -143,14 +143,14 @@ struct ExponentNibble {
 
 // The blocks both personalities share.
 
-// Start of the one application collection (hid.md 2.1).
+// Start of the one application collection (docs/hid-devices.md §2.1).
 #define BRIDGE_APPLICATION_COLLECTION \
   HID_USAGE_PAGE(kGenericDesktopPage), \
   HID_USAGE(kMultiAxisControllerUsage), \
   HID_COLLECTION(kApplication)
 
-// Reports 1 and 2 with the ranges and unit of real devices (hid.md 2.1), but Absolute
-// (hid.md 5). Report 2 reuses report 1's global items: ranges, unit, size and count.
+// Reports 1 and 2 with the ranges and unit of real devices (docs/hid-devices.md §2.1), but Absolute
+// (docs/hid-devices.md §5). Report 2 reuses report 1's global items: ranges, unit, size and count.
 #define BRIDGE_AXIS_REPORTS \
   HID_COLLECTION(kPhysical), \
     HID_REPORT_ID(kTranslationReportId), \
@@ -175,7 +175,7 @@ struct ExponentNibble {
     HID_INPUT(kData | kVariable | kAbsolute), \
   HID_END_COLLECTION
 
-// Report 4: the LED the host drives (hid.md 6.4), one bit and seven of padding.
+// Report 4: the LED the host drives (docs/bridge.md §4.4), one bit and seven of padding.
 #define BRIDGE_LED_REPORT \
   HID_COLLECTION(kLogical), \
     HID_REPORT_ID(kLedReportId), \
@@ -191,7 +191,7 @@ struct ExponentNibble {
   HID_END_COLLECTION
 
 // Feature report 0x42: the settings record as opaque bytes, in a Logical collection of its own
-// on our vendor page (hid.md 6.2).
+// on our vendor page (docs/bridge.md §2).
 #define BRIDGE_SETTINGS_REPORT \
   HID_USAGE_PAGE_16(kBridgeVendorUsagePage), \
   HID_USAGE(kVendorCollectionUsage), \
@@ -205,7 +205,7 @@ struct ExponentNibble {
     HID_FEATURE(kData | kVariable | kAbsolute), \
   HID_END_COLLECTION
 
-// One 3Dconnexion vendor feature (hid.md 2.5) in a Logical collection of its own. What the
+// One 3Dconnexion vendor feature (docs/hid-devices.md §2.5) in a Logical collection of its own. What the
 // reports mean is undocumented, so each one's usage is simply its report ID.
 #define THREEDCONNEXION_FEATURE(id, bytes) \
   HID_COLLECTION(kLogical), \
@@ -216,7 +216,7 @@ struct ExponentNibble {
   HID_END_COLLECTION
 // clang-format on
 
-// Payload lengths of the SpaceMouse Pro's vendor features (hid.md 2.5).
+// Payload lengths of the SpaceMouse Pro's vendor features (docs/hid-devices.md §2.5).
 constexpr size_t kOneByteFeature = 1;
 constexpr size_t kFourByteFeature = 4;
 constexpr size_t kSevenByteFeature = 7;
@@ -228,8 +228,8 @@ constexpr uint8_t kSpaceMouseProReportDescriptor[] BALLMOUSE_FLASH = {
     BRIDGE_AXIS_REPORTS,
 
     // Report 3: the SpaceMouse Pro's 48 bits, only its populated keys declared, constant padding
-    // between the groups, so bit k is Button usage k + 1 (hid.md 2.4). The physical range and
-    // unit of the axes stay in force, as on the real device.
+    // between the groups, so bit k is Button usage k + 1 (docs/hid-devices.md §2.4). The physical
+    // range and unit of the axes stay in force, as on the real device.
     HID_COLLECTION(kLogical),
     HID_REPORT_ID(kButtonReportId),
     HID_USAGE_PAGE(kButtonPage),
@@ -269,8 +269,8 @@ constexpr uint8_t kSpaceMouseProReportDescriptor[] BALLMOUSE_FLASH = {
 
     BRIDGE_LED_REPORT,
 
-    // The 3Dconnexion vendor block with the SpaceMouse Pro's features (hid.md 2.5): all fields
-    // 8 bits, logical -128..127.
+    // The 3Dconnexion vendor block with the SpaceMouse Pro's features (docs/hid-devices.md §2.5):
+    // all fields 8 bits, logical -128..127.
     HID_USAGE_PAGE_16(kThreeDconnexionVendorPage),
     HID_USAGE(kVendorCollectionUsage),
     HID_COLLECTION(kLogical),
@@ -300,7 +300,8 @@ constexpr uint8_t kGenericReportDescriptor[] BALLMOUSE_FLASH = {
     BRIDGE_AXIS_REPORTS,
 
     // Report 3: usages 1..16 in 2 bytes. The physical range and unit go back to 0 first, and no
-    // usage passes 16, so Linux never sees mouse buttons here (hid.md 1.1, 6.2).
+    // usage passes 16, so Linux never sees mouse buttons here (docs/hid-devices.md §1.1,
+    // docs/bridge.md §2).
     HID_COLLECTION(kLogical),
     HID_REPORT_ID(kButtonReportId),
     HID_PHYSICAL_MINIMUM(0),

@@ -1,15 +1,17 @@
-// The HID report descriptors of the bridge's two personalities (hid.md 6.2) and the feature
+// The HID report descriptors of the bridge's two personalities (docs/bridge.md §2) and the feature
 // reports they declare.
 //
 // Both: one application collection, Generic Desktop / Multi-axis Controller (0x01 / 0x08),
 // holding
 //  - input reports 1 (X, Y, Z) and 2 (Rx, Ry, Rz): 16 bits each, logical -350..350, physical
-//    -1400..1400 with unit exponent -4 and unit centimetre as real devices declare (hid.md 2.1),
-//    but Data, Variable, Absolute (hid.md 5);
+//    -1400..1400 with unit exponent -4 and unit centimetre as real devices declare
+//    (docs/hid-devices.md §2.1), but Data, Variable, Absolute (docs/hid-devices.md §5);
 //  - input report 3, the buttons: spacemouse-pro declares the SpaceMouse Pro's 48-bit layout
-//    (hid.md 2.4), generic usages 1..16 with the physical range and unit reset to 0 first;
+//    (docs/hid-devices.md §2.4), generic usages 1..16 with the physical range and unit reset to 0
+//    first;
 //  - output report 4: bit 0 LED Generic Indicator, 7 bits padding;
-//  - for spacemouse-pro only, the 3Dconnexion vendor block of hid.md 2.5 (page 0xFF00) with the
+//  - for spacemouse-pro only, the 3Dconnexion vendor block of docs/hid-devices.md §2.5 (page
+//  0xFF00) with the
 //    SpaceMouse Pro's feature reports; the bridge answers them with zeros;
 //  - feature report 0x42, the settings record (bridge_settings.h), in a Logical collection of its
 //    own on vendor page 0xFF42, inside the application collection so that Windows gives it the
@@ -35,7 +37,7 @@
 
 namespace ballmouse {
 
-// Our vendor usage page for the settings collection: not 3Dconnexion's 0xFF00 (hid.md 6.2).
+// Our vendor usage page for the settings collection: not 3Dconnexion's 0xFF00 (docs/bridge.md §2).
 constexpr uint16_t kBridgeVendorUsagePage = 0xFF42;
 
 // Checked against the arrays' own initialisers in hid_descriptor.cpp (the declarations below

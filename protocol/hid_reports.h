@@ -1,6 +1,6 @@
 // The bridge's HID reports as hidapi sees them: byte 0 is the report ID, the payload follows,
-// multi-byte values little-endian (hid.md conventions). The layouts are the ones the bridge's
-// report descriptor declares (hid.md 6.2, hid_descriptor.h):
+// multi-byte values little-endian (docs/hid-devices.md conventions). The layouts are the ones the
+// bridge's report descriptor declares (docs/bridge.md §2, hid_descriptor.h):
 //
 // | report | dir     | bytes with ID | payload                                              |
 // |--------|---------|---------------|------------------------------------------------------|
@@ -11,8 +11,8 @@
 // | 0x42   | feature | 1 + 18        | the settings record (bridge_settings.h)              |
 //
 // Decoders take the report with its ID and accept longer buffers than the report (Windows pads
-// reads to the longest report of the collection: hid.md 8.4); they reject other IDs and short
-// buffers by returning false and leave their outputs untouched then.
+// reads to the longest report of the collection: docs/hid-devices.md §6.4); they reject other IDs
+// and short buffers by returning false and leave their outputs untouched then.
 //
 // Freestanding C++14: shared by the bridge firmware and the host.
 #pragma once
@@ -24,8 +24,8 @@
 
 namespace ballmouse {
 
-// The bridge's two USB identities (hid.md 6.1). Both keep the same report IDs, axis fields and
-// settings report; they differ in report 3 and in the 3Dconnexion vendor block.
+// The bridge's two USB identities (docs/bridge.md §1). Both keep the same report IDs, axis fields
+// and settings report; they differ in report 3 and in the 3Dconnexion vendor block.
 enum class Personality : uint8_t { spacemouse_pro, generic };
 
 // Order of the six HID axes, in the reports and in every hid_axes[kAxisCount] array.
@@ -35,25 +35,26 @@ constexpr uint8_t kTranslationReportId = 1;
 constexpr uint8_t kRotationReportId = 2;
 constexpr uint8_t kButtonReportId = 3;
 constexpr uint8_t kLedReportId = 4;
-// No 3Dconnexion device uses 0x42 (hid.md 6.2: not in 2.2-2.5, not 0x1C/0x1D).
+// No 3Dconnexion device uses 0x42 (docs/bridge.md §2: none of docs/hid-devices.md §2.2 to §2.5, nor
+// 0x1C/0x1D).
 constexpr uint8_t kSettingsReportId = 0x42;
 
-// Logical range of every axis field, as real devices declare it (hid.md 2.1).
+// Logical range of every axis field, as real devices declare it (docs/hid-devices.md §2.1).
 constexpr int16_t kHidAxisMax = 350;
 
 constexpr size_t kAxisReportLength = 1 + 3 * 2;
-constexpr size_t kSpaceMouseProButtonReportLength = 1 + 6;  // the Pro's 48 bits (hid.md 2.4)
+constexpr size_t kSpaceMouseProButtonReportLength = 1 + 6;  // 48 bits (docs/hid-devices.md §2.4)
 constexpr size_t kGenericButtonReportLength = 1 + 2;        // usages 1..16
 constexpr size_t kLedReportLength = 1 + 1;
-// An 8-byte interrupt IN endpoint is enough for every input report (hid.md 6.2).
+// An 8-byte interrupt IN endpoint is enough for every input report (docs/bridge.md §2).
 constexpr size_t kMaxInputReportLength = 7;
 static_assert(kAxisReportLength <= kMaxInputReportLength &&
                   kSpaceMouseProButtonReportLength <= kMaxInputReportLength,
               "an input report outgrew the interrupt endpoint");
 
 // The Button usages report 3 declares (bit n - 1 = usage n). spacemouse-pro: exactly the
-// SpaceMouse Pro's populated keys (hid.md 2.4); generic: usages 1..16, none of which Linux
-// turns into mouse buttons (hid.md 1.1, 6.2).
+// SpaceMouse Pro's populated keys (docs/hid-devices.md §2.4); generic: usages 1..16, none of which
+// Linux turns into mouse buttons (docs/hid-devices.md §1.1, docs/bridge.md §2).
 constexpr uint32_t kSpaceMouseProButtonUsages = 0x07C0F137;
 constexpr uint32_t kGenericButtonUsages = 0x0000FFFF;
 
@@ -67,7 +68,7 @@ void encode_translation_report(const int16_t hid_axes[kAxisCount],
 void encode_rotation_report(const int16_t hid_axes[kAxisCount], uint8_t report[kAxisReportLength]);
 
 // Report 1 or 2 into the three hid_axes it carries; the other three keep their values, as a host
-// keeps the state of a split layout (hid.md 8.4).
+// keeps the state of a split layout (docs/hid-devices.md §6.4).
 bool decode_axis_report(const uint8_t* report, size_t length, int16_t hid_axes[kAxisCount]);
 
 // Report 3 for the personality from a usage mask (bit n - 1 = Button usage n). Usages the

@@ -1,5 +1,5 @@
 // Brings a detected device into the state where it streams motion, and keeps it there
-// (serial-protocols.md 1.6, 2.7, 3.6, 11): the recommended init per family and model, a restart
+// (docs/protocols.md §1.6, §2.7, §3.6, §11): the recommended init per family and model, a restart
 // of the init after every reset banner without sending another reset, and the 4000's mode
 // command again after 5 s without motion data. Shared by the bridge firmware and the host.
 //
@@ -25,7 +25,7 @@ class Initializer {
   size_t next(uint32_t now_ms, uint8_t* out, size_t capacity);
 
   // No command may be longer: a Spaceball takes at most 15 characters before the CR
-  // (serial-protocols.md 1.1), and every other family's commands are shorter.
+  // (docs/protocols.md §1.1), and every other family's commands are shorter.
   static constexpr size_t kMaxCommandLength = 16;
 
   bool initialised() const { return state_ == State::streaming; }
@@ -40,7 +40,7 @@ class Initializer {
   // Gap between commands, so a ball never sees more than one command in its 16-character
   // input buffer, and a Magellan gets its echo out before the next command (2.1 pacing).
   static constexpr uint32_t kCommandGapMs = 30;
-  // [ARP], serial-protocols.md 1.6: a 4000 that reset by itself streams again after `M`.
+  // [ARP], docs/protocols.md §1.6: a 4000 that reset by itself streams again after `M`.
   static constexpr uint32_t kModeRefreshMs = 5000;
 
  private:

@@ -15,20 +15,20 @@ size_t encode_two(uint8_t header, uint8_t first, uint8_t second, uint8_t* out, s
   return magellan_encode_nibble_packet(header, nibbles, 2, out, capacity);
 }
 
-// serial-protocols.md 2.2: `Q` after a command letter means "query".
+// docs/protocols.md §2.2: `Q` after a command letter means "query".
 size_t encode_query(uint8_t header, uint8_t* out, size_t capacity) {
   const char query = 'Q';
   return magellan_encode_text_packet(header, &query, 1, out, capacity);
 }
 
-// serial-protocols.md 2.7: a lone CR ends whatever half-sent command the device still holds.
+// docs/protocols.md §2.7: a lone CR ends whatever half-sent command the device still holds.
 size_t encode_clear(uint8_t* out, size_t capacity) {
   if (capacity < 1) return 0;
   out[0] = '\r';
   return 1;
 }
 
-// serial-protocols.md 2.3: bit 3 switches the beep on (or all LEDs), bits 2-0 the duration.
+// docs/protocols.md §2.3: bit 3 switches the beep on (or all LEDs), bits 2-0 the duration.
 uint8_t duration_setting(bool flag, uint8_t duration_index) {
   return static_cast<uint8_t>((flag ? 0x08 : 0x00) | (duration_index & 0x07));
 }

@@ -1,4 +1,4 @@
-// Host-to-device commands of the Magellan family (serial-protocols.md 2.3, 2.7, 8.4, 9).
+// Host-to-device commands of the Magellan family (docs/protocols.md §2.3, §2.7, §8.4, §9).
 //
 // Every command has a fixed number of characters and its arguments are nibble characters (2.2).
 // Each function writes one complete command, CR included, into out and returns its byte count, or

@@ -11,7 +11,7 @@ struct ModelWord {
   Model model;
 };
 
-// serial-protocols.md 7: a `v` text naming none of these is a magellan too.
+// docs/protocols.md §7: a `v` text naming none of these is a magellan too.
 const ModelWord kModelWords[] = {
     {"MAGELLAN", Model::magellan},
     {"SPACEBALL", Model::spaceball5000},
@@ -41,7 +41,7 @@ bool is_firmware_char(uint8_t c) {
   return (c >= '0' && c <= '9') || c == '.';
 }
 
-// serial-protocols.md 7: the firmware is the number after `Version` ("5.79"). False when the
+// docs/protocols.md §7: the firmware is the number after `Version` ("5.79"). False when the
 // text has none, so that a later text without one keeps what an earlier one said.
 bool find_firmware(const uint8_t* text, uint8_t length, char (&firmware)[kFirmwareSize]) {
   uint8_t i = find_ignoring_case(text, length, "VERSION");
@@ -56,7 +56,7 @@ bool find_firmware(const uint8_t* text, uint8_t length, char (&firmware)[kFirmwa
   return copied > 0;
 }
 
-// serial-protocols.md 2.4, standard format: four nibbles, high first, minus 32768.
+// docs/protocols.md §2.4, standard format: four nibbles, high first, minus 32768.
 int16_t standard_value(const uint8_t* chars) {
   uint16_t word = 0;
   for (uint8_t i = 0; i < 4; ++i) {
@@ -65,7 +65,7 @@ int16_t standard_value(const uint8_t* chars) {
   return static_cast<int16_t>(static_cast<int32_t>(word) - 32768);
 }
 
-// serial-protocols.md 2.4, compressed format: the low 6 bits of each byte carry data.
+// docs/protocols.md §2.4, compressed format: the low 6 bits of each byte carry data.
 uint16_t twelve_bits(uint8_t high, uint8_t low) {
   return static_cast<uint16_t>(((high & 0x3F) << 6) | (low & 0x3F));
 }
@@ -86,7 +86,7 @@ void MagellanDecoder::reset() {
 
 void MagellanDecoder::feed(uint8_t byte, EventBuffer& out) {
   completed_signature_ = false;
-  // serial-protocols.md 8.2: NUL, LF, XON and XOFF are never payload characters.
+  // docs/protocols.md §8.2: NUL, LF, XON and XOFF are never payload characters.
   if (byte == 0x00 || byte == '\n' || byte == 0x11 || byte == 0x13) return;
   if (byte == '\r') {
     if (!discarding_ && length_ > 0) process_packet(out);
@@ -131,7 +131,7 @@ void MagellanDecoder::process_packet(EventBuffer& out) {
     case 'e':
       decode_device_error(out);
       break;
-    // serial-protocols.md 2.3: echoes of the host's commands.
+    // docs/protocols.md §2.3: echoes of the host's commands.
     case 'm':
     case 'c':
     case 'z':
@@ -161,7 +161,7 @@ void MagellanDecoder::decode_standard_motion(EventBuffer& out) {
 }
 
 void MagellanDecoder::decode_compressed_motion(EventBuffer& out) {
-  // serial-protocols.md 2.4: the checksum is the plain sum of the 12 data bytes, all 8 bits; it
+  // docs/protocols.md §2.4: the checksum is the plain sum of the 12 data bytes, all 8 bits; it
   // is the only validation (the redundancy bits are not checked).
   uint16_t sum = 0;
   for (uint8_t i = 1; i <= 12; ++i)
@@ -187,7 +187,7 @@ void MagellanDecoder::decode_keys(EventBuffer& out) {
     emit_malformed(ErrorCode::bad_nibble, out);
     return;
   }
-  // serial-protocols.md 6: mask = n1 | n2 << 4 | n3 << 8, n1 first on the wire.
+  // docs/protocols.md §6: mask = n1 | n2 << 4 | n3 << 8, n1 first on the wire.
   ++stats_.packets;
   Event& event = out.add(EventType::buttons);
   event.header = buffer_[0];
@@ -215,7 +215,7 @@ void MagellanDecoder::decode_version(EventBuffer& out) {
     for (uint8_t i = 0; i < sizeof firmware; ++i)
       device_.firmware[i] = firmware[i];
   }
-  // serial-protocols.md 8.1: a device event on every `v` packet, with every known field.
+  // docs/protocols.md §8.1: a device event on every `v` packet, with every known field.
   ++stats_.packets;
   add_packet_event(EventType::device, out).device = device_;
   completed_signature_ = named;
@@ -226,7 +226,7 @@ void MagellanDecoder::decode_device_error(EventBuffer& out) {
     emit_malformed(ErrorCode::bad_length, out);
     return;
   }
-  // serial-protocols.md 2.3: e1 names the illegal byte in n2 (high) and n3 (low); for e2 (a
+  // docs/protocols.md §2.3: e1 names the illegal byte in n2 (high) and n3 (low); for e2 (a
   // framing error) n2 and n3 are meaningless and left unchecked.
   const uint8_t code = buffer_[1];
   const bool byte_is_valid =

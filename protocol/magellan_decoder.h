@@ -1,9 +1,9 @@
-// Decoder for the Magellan family (serial-protocols.md 2): Magellan / SpaceMouse, the serial
+// Decoder for the Magellan family (docs/protocols.md §2): Magellan / SpaceMouse, the serial
 // Spaceball 5000 and the CadMan, in the standard and the compressed ("Turbo") data format.
 //
 // Two levels, as in Linux spaceball.c: feed() splits the byte stream into CR-terminated packets
 // in a fixed buffer; each complete packet is then checked for its exact length and decoded.
-// Events follow serial-protocols.md 8.1 and 8.2: every packet gives at most one event (motion for
+// Events follow docs/protocols.md §8.1 and §8.2: every packet gives at most one event (motion for
 // `d`, buttons for `k`, device for `v`, error for `e` and for malformed packets, echo for the
 // command echoes `m c z p q n b f l`); other packets are ignored.
 #pragma once
@@ -18,7 +18,7 @@ namespace ballmouse {
 
 class MagellanDecoder {
  public:
-  // serial-protocols.md 8.2, for all families (decoded, header included, CR excluded).
+  // docs/protocols.md §8.2, for all families (decoded, header included, CR excluded).
   static constexpr uint8_t kMaxPacketLength = 64;
 
   MagellanDecoder();
@@ -37,7 +37,7 @@ class MagellanDecoder {
   // Family::magellan always; model and firmware once a `v` text has named them.
   const DeviceInfo& device() const { return device_; }
   const DecoderStats& stats() const { return stats_; }
-  // Wire order to canonical frame; default kMagellanAxisMap (serial-protocols.md 5).
+  // Wire order to canonical frame; default kMagellanAxisMap (docs/protocols.md §5).
   void set_axis_map(const AxisMap& map) { axis_map_ = map; }
 
  private:

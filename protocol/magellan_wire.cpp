@@ -4,7 +4,7 @@ namespace ballmouse {
 
 namespace {
 
-// serial-protocols.md 2.2: the low nibble carries the value, the high nibble gives even parity.
+// docs/protocols.md §2.2: the low nibble carries the value, the high nibble gives even parity.
 const uint8_t kNibbleChars[16] = {'0', 'A', 'B', '3', 'D', '5', '6', 'G',
                                   'H', '9', ':', 'K', '<', 'M', 'N', '?'};
 
@@ -37,7 +37,7 @@ bool magellan_is_nibble_char(uint8_t c) {
 
 uint8_t magellan_compressed_byte(uint8_t value) {
   value &= 0x3F;
-  // serial-protocols.md 2.4: bits 7-6 are 10 for an even number of 1 bits and 01 for an odd
+  // docs/protocols.md §2.4: bits 7-6 are 10 for an even number of 1 bits and 01 for an odd
   // number, except for three values. Computed rather than tabled to keep 64 bytes out of AVR RAM;
   // the tests check every entry against the document's table.
   switch (value) {
@@ -75,7 +75,7 @@ size_t magellan_encode_text_packet(uint8_t header, const char* text, size_t leng
 
 size_t magellan_encode_standard_motion(const int16_t values[kAxisCount], uint8_t* out,
                                        size_t capacity) {
-  // serial-protocols.md 2.4: value = n3*4096 + n2*256 + n1*16 + n0 - 32768, high nibble first.
+  // docs/protocols.md §2.4: value = n3*4096 + n2*256 + n1*16 + n0 - 32768, high nibble first.
   uint8_t nibbles[kMagellanStandardMotionLength - 1];
   for (int axis = 0; axis < kAxisCount; ++axis) {
     const uint16_t offset = static_cast<uint16_t>(values[axis] + 32768);
@@ -89,7 +89,7 @@ size_t magellan_encode_compressed_motion(const int16_t values[kAxisCount], uint8
                                          size_t capacity) {
   if (capacity < kMagellanCompressedMotionLength + 1) return 0;
   out[0] = 'd';
-  // serial-protocols.md 2.4: value + 2048 as two 6-bit halves, high first; the checksum is the
+  // docs/protocols.md §2.4: value + 2048 as two 6-bit halves, high first; the checksum is the
   // plain sum of the 12 data bytes as sent, all 8 bits, itself sent as two 6-bit halves.
   uint16_t checksum = 0;
   for (int axis = 0; axis < kAxisCount; ++axis) {

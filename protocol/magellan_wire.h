@@ -1,4 +1,4 @@
-// Magellan wire coding (serial-protocols.md 2): nibble characters, the compressed ("Turbo") byte
+// Magellan wire coding (docs/protocols.md §2): nibble characters, the compressed ("Turbo") byte
 // coding, and the packet encoders that the emulator and the host commands build on. The decoder
 // validates with the same functions, so both directions share one definition of every byte.
 //

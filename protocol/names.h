@@ -1,4 +1,4 @@
-// Normative spellings of families, models (serial-protocols.md 7) and short error texts.
+// Normative spellings of families, models (docs/protocols.md §7) and short error texts.
 #pragma once
 
 #include "event.h"

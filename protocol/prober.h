@@ -1,5 +1,5 @@
 // Decides which family sits on a serial port from what it answers to the documented probes
-// (serial-protocols.md 8.4): Spaceball `@RESET` at 8N1, then Magellan `vQ` at 8N2, then SpaceOrb
+// (docs/protocols.md §8.4): Spaceball `@RESET` at 8N1, then Magellan `vQ` at 8N2, then SpaceOrb
 // by listening, all at 9600 baud. Used by the bridge firmware and the host serial source.
 //
 // The prober does no I/O. The caller opens the port, then loops: hand every received byte to

@@ -1,4 +1,4 @@
-// Host-to-ball commands of serial-protocols.md 1.6 and 9. Each function writes one complete
+// Host-to-ball commands of docs/protocols.md §1.6 and §9. Each function writes one complete
 // command, CR included, into the caller's buffer and returns its length, or 0 when the buffer is
 // too small or the arguments cannot be sent (each says which).
 #pragma once

@@ -6,7 +6,7 @@ namespace ballmouse {
 
 namespace {
 
-// serial-protocols.md 7: the `@2` firmware versions that suggest a model (provisional only).
+// docs/protocols.md §7: the `@2` firmware versions that suggest a model (provisional only).
 struct FirmwareGuess {
   uint16_t version;  // X.YY as X * 100 + YY
   Model model;
@@ -17,7 +17,7 @@ const FirmwareGuess kFirmwareGuesses[] = {
     {263, Model::sb3003}, {243, Model::sb4000flx}, {245, Model::sb4000flx},
 };
 
-// serial-protocols.md 7: the `Hm` replies, as the number and an optional letter.
+// docs/protocols.md §7: the `Hm` replies, as the number and an optional letter.
 struct ModelReply {
   uint16_t number;
   uint8_t suffix;  // 0: none
@@ -134,13 +134,13 @@ bool same_device(const DeviceInfo& a, const DeviceInfo& b) {
   return a.model == b.model && a.lefty == b.lefty && same_firmware(a.firmware, b.firmware);
 }
 
-// serial-protocols.md 1.4 (b): upper byte 0 1 0 0 0 E10 E9 E8, lower 0 1 E6 … E1.
+// docs/protocols.md §1.4 (b): upper byte 0 1 0 0 0 E10 E9 E8, lower 0 1 E6 … E1.
 // Reported with En at bit n-1 (E7 does not exist, so bit 6 stays clear).
 uint16_t flx_error_bits(uint8_t upper, uint8_t lower) {
   return static_cast<uint16_t>((lower & 0x3F) | ((upper & 0x07) << 7));
 }
 
-// serial-protocols.md 1.4 (a): code letters `@` to `H`, reported as bit (letter - `@`).
+// docs/protocols.md §1.4 (a): code letters `@` to `H`, reported as bit (letter - `@`).
 uint16_t alpha3_error_bits(const uint8_t* codes, uint8_t length) {
   uint16_t bits = 0;
   for (uint8_t i = 0; i < length; ++i) {
@@ -150,7 +150,7 @@ uint16_t alpha3_error_bits(const uint8_t* codes, uint8_t length) {
   return bits;
 }
 
-// serial-protocols.md 8.2: the packets with a fixed decoded length (header included).
+// docs/protocols.md §8.2: the packets with a fixed decoded length (header included).
 bool has_valid_length(uint8_t header, uint8_t length) {
   switch (header) {
     case 'D':
@@ -196,7 +196,7 @@ void SpaceballDecoder::finish(EventBuffer&) {
   completed_signature_ = false;
 }
 
-// serial-protocols.md 7, the whole rule: strong evidence replaces a provisional guess from `@2`
+// docs/protocols.md §7, the whole rule: strong evidence replaces a provisional guess from `@2`
 // and is never replaced by one; 4000 FLX evidence does not undo a 5000FLX-A descriptor.
 void SpaceballDecoder::learn_model(Model model, bool strong) {
   if (model_confirmed_ && !strong) return;
@@ -281,7 +281,7 @@ void SpaceballDecoder::process_packet(EventBuffer& out) {
   }
 }
 
-// serial-protocols.md 1.4: D, period (1/16 ms), then Tx Ty Tz Rx Ry Rz, all 16-bit big-endian.
+// docs/protocols.md §1.4: D, period (1/16 ms), then Tx Ty Tz Rx Ry Rz, all 16-bit big-endian.
 void SpaceballDecoder::decode_motion(EventBuffer& out) {
   completed_signature_ = true;
   Event& event = add_packet_event(EventType::motion, out);
@@ -313,7 +313,7 @@ void SpaceballDecoder::decode_dot_buttons(EventBuffer& out) {
   add_packet_event(EventType::buttons, out).mask = spaceball_dot_mask(b1, b2);
 }
 
-// serial-protocols.md 1.4: `@1 Spaceball alive and well …`, `@2 Firmware version X.YY …`.
+// docs/protocols.md §1.4: `@1 Spaceball alive and well …`, `@2 Firmware version X.YY …`.
 void SpaceballDecoder::decode_banner(EventBuffer& out) {
   const uint8_t line = payload_length() > 0 ? payload()[0] : 0;
   if (line == '1') {
@@ -331,7 +331,7 @@ void SpaceballDecoder::decode_banner(EventBuffer& out) {
   }
 }
 
-// serial-protocols.md 1.4, 7: `Hm<model>`, `HvFirmware version X.YY …` (4000), `HvVX.YY …`.
+// docs/protocols.md §1.4, §7: `Hm<model>`, `HvFirmware version X.YY …` (4000), `HvVX.YY …`.
 void SpaceballDecoder::decode_help_reply(EventBuffer& out) {
   const uint8_t* text = payload();
   const uint8_t length = payload_length();
@@ -352,7 +352,7 @@ void SpaceballDecoder::decode_help_reply(EventBuffer& out) {
   if (!report_device(false, out)) add_packet_event(EventType::echo, out);
 }
 
-// serial-protocols.md 1.4: the 4000's four `"` lines; 7 for what each tells.
+// docs/protocols.md §1.4: the 4000's four `"` lines; 7 for what each tells.
 void SpaceballDecoder::decode_descriptor(EventBuffer& out) {
   const uint8_t* text = payload();
   const uint8_t length = payload_length();
@@ -374,7 +374,7 @@ void SpaceballDecoder::decode_descriptor(EventBuffer& out) {
   if (!report_device(false, out)) add_packet_event(EventType::echo, out);
 }
 
-// serial-protocols.md 8.2: the bit field of a 4000 when the model says so and the packet has
+// docs/protocols.md §8.2: the bit field of a 4000 when the model says so and the packet has
 // exactly two codes, otherwise alpha-3 letters.
 void SpaceballDecoder::decode_device_error(EventBuffer& out) {
   const uint8_t* codes = payload();
@@ -384,7 +384,7 @@ void SpaceballDecoder::decode_device_error(EventBuffer& out) {
   add_reported_error(ErrorCode::device_error, bits, out);
 }
 
-// serial-protocols.md 8.2: the acknowledged communications mode decides how the following
+// docs/protocols.md §8.2: the acknowledged communications mode decides how the following
 // packets are coded.
 void SpaceballDecoder::decode_comm_mode(EventBuffer& out) {
   add_packet_event(EventType::echo, out);

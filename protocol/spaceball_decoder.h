@@ -1,5 +1,5 @@
 // Decodes the byte stream of a Spaceball 1003, 2003, 3003, 4000 FLX or 5000FLX-A
-// (serial-protocols.md 1) into the events of section 8.1, one byte at a time.
+// (docs/protocols.md §1) into the events of section 8.1, one byte at a time.
 //
 // Two stages, as in Linux spaceball.c: SpaceballSplitter cuts packets and undoes the coding;
 // this class checks each packet's length and turns it into events. It also keeps what the stream

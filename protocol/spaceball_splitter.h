@@ -1,5 +1,5 @@
 // First stage of the Spaceball decoder: cuts the byte stream into packets at raw CRs and undoes
-// the payload coding (serial-protocols.md 1.2, 1.3, 8.2). It knows nothing of what packets mean.
+// the payload coding (docs/protocols.md §1.2, §1.3, §8.2). It knows nothing of what packets mean.
 #pragma once
 
 #include <stdint.h>

@@ -4,7 +4,7 @@ namespace ballmouse {
 
 namespace {
 
-// serial-protocols.md 1.2: each escaped byte and the character that follows the `^`.
+// docs/protocols.md §1.2: each escaped byte and the character that follows the `^`.
 struct Escape {
   uint8_t byte;
   uint8_t code;
@@ -23,14 +23,14 @@ constexpr uint8_t b2(uint8_t bit) {
 }
 constexpr int kButtonCount = 12;
 
-// serial-protocols.md 6, `K` table: entry i is the bit of mask bit i.
+// docs/protocols.md §6, `K` table: entry i is the bit of mask bit i.
 const uint8_t kKButtons[kButtonCount] = {b2(0), b2(1), b2(2), b2(3), b1(0), b1(1),
                                          b1(2), b1(4), b1(3), b2(5), b2(4), b1(5)};
-// serial-protocols.md 6, `.` table.
+// docs/protocols.md §6, `.` table.
 const uint8_t kDotButtons[kButtonCount] = {b2(0), b2(1), b2(2), b2(3), b2(4), b2(5),
                                            b2(7), b1(0), b1(1), b1(2), b1(3), b1(4)};
 
-// serial-protocols.md 1.7: bit 6 of both bytes is always 1.
+// docs/protocols.md §1.7: bit 6 of both bytes is always 1.
 constexpr uint8_t kConstantBit = 0x40;
 constexpr uint8_t kRightHandedBit = 0x20;  // `.` b1 bit 5
 
@@ -85,7 +85,7 @@ void put_binary(Writer& writer, const uint8_t* payload, size_t length) {
   }
 }
 
-// serial-protocols.md 1.3: unchanged up to the first unprintable byte or `^`; from there a `^`
+// docs/protocols.md §1.3: unchanged up to the first unprintable byte or `^`; from there a `^`
 // and the rest as one bit stream, most significant bit first, 6 bits a character, zero padded.
 void put_printable(Writer& writer, const uint8_t* payload, size_t length) {
   size_t i = 0;

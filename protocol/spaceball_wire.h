@@ -1,5 +1,5 @@
 // The Spaceball wire coding, in one place for both directions: escapes and printable-mode
-// characters (serial-protocols.md 1.2, 1.3), the button bit tables (1.7, 6) and big-endian
+// characters (docs/protocols.md §1.2, §1.3), the button bit tables (1.7, 6) and big-endian
 // values. The decoder reads packets with it; the emulator and the tests build packets with it.
 #pragma once
 
@@ -14,12 +14,12 @@ constexpr uint8_t kSpaceballCr = 0x0D;
 constexpr uint8_t kSpaceballLf = 0x0A;
 constexpr uint8_t kSpaceballEscape = '^';
 
-// serial-protocols.md 8.2: decoded bytes, header included, terminator excluded.
+// docs/protocols.md §8.2: decoded bytes, header included, terminator excluded.
 constexpr uint8_t kSpaceballMaxPacketLength = 64;
-// serial-protocols.md 1.4: decoded lengths, header included.
+// docs/protocols.md §1.4: decoded lengths, header included.
 constexpr uint8_t kSpaceballMotionLength = 15;
 constexpr uint8_t kSpaceballButtonLength = 3;
-// serial-protocols.md 1.1: the most a command to the ball may hold before its CR.
+// docs/protocols.md §1.1: the most a command to the ball may hold before its CR.
 constexpr uint8_t kSpaceballMaxCommandLength = 15;
 
 // The communications modes of the `C` command (1.6): binary or printable coding, each with a

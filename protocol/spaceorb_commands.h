@@ -1,4 +1,4 @@
-// Host-to-device commands of the SpaceOrb 360 / SpaceBall Avenger (serial-protocols.md 3.6, 9):
+// Host-to-device commands of the SpaceOrb 360 / SpaceBall Avenger (docs/protocols.md §3.6, §9):
 // a header byte with bit 7 clear, data bytes with bit 7 set, then CR.
 //
 // Each function writes one complete command, CR included, into `out` and returns its length, or

@@ -1,4 +1,4 @@
-// Decoder for the SpaceOrb 360 and SpaceBall Avenger (serial-protocols.md 3, 8.1, 8.2): bytes in,
+// Decoder for the SpaceOrb 360 and SpaceBall Avenger (docs/protocols.md §3, §8.1, §8.2): bytes in,
 // events out.
 //
 // Two levels, as in Linux spaceball.c: feed() only splits the stream into packets (a byte with
@@ -47,7 +47,7 @@ class SpaceOrbDecoder {
   const DeviceInfo& device() const { return device_; }
   const DecoderStats& stats() const { return stats_; }
 
-  // Wire order to canonical frame; kIdentityAxisMap (serial-protocols.md 5) until set.
+  // Wire order to canonical frame; kIdentityAxisMap (docs/protocols.md §5) until set.
   void set_axis_map(const AxisMap& map) { axis_map_ = map; }
 
  private:

@@ -1,4 +1,4 @@
-// Device-to-host packets of the SpaceOrb 360 / SpaceBall Avenger (serial-protocols.md 3.3), as the
+// Device-to-host packets of the SpaceOrb 360 / SpaceBall Avenger (docs/protocols.md §3.3), as the
 // device sends them: what the emulator transmits and what tests build their streams from.
 //
 // Each function writes one complete packet, header to check byte, into `out` and returns its

@@ -1,6 +1,6 @@
-// The SpaceOrb 360 / SpaceBall Avenger wire coding (serial-protocols.md 3.2-3.4): header and data
-// bytes, packet lengths, the XOR check and the `SpaceWare`-coded ball data. One place for these
-// facts, shared by the decoder, the host command encoders and the device packet encoders.
+// The SpaceOrb 360 / SpaceBall Avenger wire coding (docs/protocols.md §3.2 to §3.4): header and
+// data bytes, packet lengths, the XOR check and the `SpaceWare`-coded ball data. One place for
+// these facts, shared by the decoder, the host command encoders and the device packet encoders.
 #pragma once
 
 #include <stddef.h>

@@ -136,7 +136,7 @@ void Bridge::upkeep_task(uint32_t now_ms) {
   uart_task(now_ms);
   if (link_.task(now_ms)) {
     early_due_ = false;
-    // No device: zero motion and no buttons (hid.md 6.5).
+    // No device: zero motion and no buttons (docs/bridge.md §5).
     const int16_t rest[kAxisCount] = {};
     pacer_.on_motion(rest);
     pacer_.on_buttons(0);
@@ -199,7 +199,7 @@ void Bridge::apply_settings(const BridgeSettings& settings, uint32_t now_ms) {
 }
 
 // After a change of identity: let the request's status stage finish, drop off the bus, and come
-// back as the new device, so the host reads the new descriptors (hid.md 6.1).
+// back as the new device, so the host reads the new descriptors (docs/bridge.md §1).
 void Bridge::reenumerate(uint32_t now_ms) {
   switch (reenumeration_) {
     case Reenumeration::none:
@@ -238,7 +238,7 @@ uint8_t Bridge::get_report(uint8_t report_type, uint8_t report_id, uint8_t* buff
       if (report_id == kSettingsReportId) {
         encode_bridge_settings(settings_, buffer + 1);
       } else {
-        // hid.md 6.2: the 3Dconnexion vendor features read as zeros.
+        // docs/bridge.md §2: the 3Dconnexion vendor features read as zeros.
         for (size_t i = 1; i <= length; ++i)
           buffer[i] = 0;
       }

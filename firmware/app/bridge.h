@@ -38,7 +38,7 @@ class Bridge {
   bool set_report(uint8_t report_type, uint8_t report_id, const uint8_t* data, uint8_t length);
   void host_configured();
 
-  // Delays of the re-enumeration after a change of USB identity (firmware/README.md).
+  // Delays of the re-enumeration after a change of USB identity (docs/bridge.md §6).
   static constexpr uint32_t kDetachDelayMs = 20;
   static constexpr uint32_t kDetachedMs = 250;
   // What counts as an error on the LED, and for how long it shows.

@@ -1,4 +1,4 @@
-// The power-up chord that restores the default settings (firmware/README.md): two or more
+// The power-up chord that restores the default settings (docs/bridge.md §9): two or more
 // buttons held in the first button state the device reports after power-up, within 5 s of the
 // device's first initialisation, and still held 2 s later. The board has no buttons of its own,
 // so the chord is played on the serial device.

@@ -12,7 +12,7 @@ namespace {
 // Longer than any init, upkeep or LED command.
 constexpr uint8_t kMaxCommandLength = 16;
 
-// serial-protocols.md 2.3: mode bits 1 (translation) and 0 (rotation), what the init sets.
+// docs/protocols.md §2.3: mode bits 1 (translation) and 0 (rotation), what the init sets.
 constexpr uint8_t kMagellanModeTranslationRotation = 3;
 constexpr uint8_t kMagellanAllLeds =
     kMagellanLedLeftYellow | kMagellanLedRightYellow | kMagellanLedRed;
@@ -33,7 +33,7 @@ LineSetting line_setting(Family family) {
   return LineSetting::spaceball_8n1_xonxoff;
 }
 
-// serial-protocols.md 1.4: the echoes and acknowledgements a ball sends for host commands. Any
+// docs/protocols.md §1.4: the echoes and acknowledgements a ball sends for host commands. Any
 // other header is what line noise ending in a CR looks like to the Spaceball splitter.
 bool is_spaceball_echo(uint8_t header) {
   for (const char echo : "CFMNPSYZaB%-") {

@@ -1,5 +1,5 @@
 // The serial device as the bridge sees it. It finds the device (protocol/prober.h, and any
-// signature packet a device sends by itself: serial-protocols.md 8.3), initialises it and keeps
+// signature packet a device sends by itself: docs/protocols.md §8.3), initialises it and keeps
 // it initialised (protocol/initializer.h), decodes its packets with the family's decoder, and
 // counts it gone after 3 s without a valid packet. Bytes go out through drivers/uart.h.
 //
@@ -7,7 +7,7 @@
 // malformed-packet error (for a Spaceball, whose splitter takes any CR-terminated bytes as a
 // packet, only with the headers the ball sends), or any packet a SpaceOrb's XOR check accepts.
 //
-// Upkeep beyond the initializer's (firmware/README.md, "Serial side"):
+// Upkeep beyond the initializer's (docs/bridge.md §7.2):
 // - after 1 s without a valid packet, the device is asked for its state once a second
 //   (Spaceball `k`, Magellan `mQ`; a SpaceOrb sends `K` every second by itself: 3.3), so a
 //   device at rest keeps counting as present;
@@ -42,14 +42,14 @@ class DeviceLink {
   // been counted gone. Bytes may carry a time up to 1 ms ahead of now_ms (the bridge stamps them
   // with the next whole millisecond); the link then counts from the later of the two.
   bool task(uint32_t now_ms);
-  // The host's LED report (hid.md 6.4).
+  // The host's LED report (docs/bridge.md §4.4).
   void set_host_led(bool on) { led_wanted_ = on; }
 
   // The one byte that would complete a valid packet now (a CR; for a SpaceOrb, the check byte
-  // that makes the XOR come out right: serial-protocols.md 3.2), and the canonical motion that
+  // that makes the XOR come out right: docs/protocols.md §3.2), and the canonical motion that
   // packet would carry: worked out on a copy of the decoder, so the real one is untouched. False
   // when that byte would complete no motion packet. The bridge prepares the packet's report with
-  // it while the line is idle (hid.md 6.5 allows 100 us from the packet's last byte).
+  // it while the line is idle (docs/bridge.md §5 allows 100 us from the packet's last byte).
   bool predict_motion(uint8_t* completing_byte, int16_t canonical[kAxisCount]);
 
   State state() const;

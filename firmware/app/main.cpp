@@ -1,6 +1,6 @@
 // The bridge's main loop: set up, then run the tasks over and over, sleeping between passes when
 // nothing waits. Order matters for latency: the serial bytes are decoded and the report they
-// produce goes into the IN bank in the same pass (hid.md 6.5).
+// produce goes into the IN bank in the same pass (docs/bridge.md §5).
 
 #include <avr/interrupt.h>
 

@@ -1,4 +1,4 @@
-// When each input report goes to the host (hid.md 6.5):
+// When each input report goes to the host (docs/bridge.md §5):
 // - a report whose values changed is due at once, in the order the changes came (a rotation-only
 //   change makes report 2 due alone); the main loop puts a due report into the IN bank as soon
 //   as the bank is free;

@@ -1,4 +1,4 @@
-// What the board LED shows (firmware/README.md, "Board LED"), as a function of the bridge's
+// What the board LED shows (docs/bridge.md §8), as a function of the bridge's
 // state and the time.
 #pragma once
 

@@ -1,4 +1,4 @@
-// USART1 to the serial device at 9600 baud (serial-protocols.md 0): received bytes go by
+// USART1 to the serial device at 9600 baud (docs/protocols.md §0): received bytes go by
 // interrupt into a ring that the main loop drains, and queued bytes go out by interrupt under the
 // line setting's flow control. The handshake lines are GPIOs (board.h).
 //
@@ -12,7 +12,7 @@
 // | spaceorb_8n1_powered | 8N1   | none                                                        |
 //
 // DTR and RTS are asserted in every setting, as a PC's open port has them: they power a SpaceOrb
-// (serial-protocols.md 3.1) and tell the other devices the bridge is there. Bytes with a framing
+// (docs/protocols.md §3.1) and tell the other devices the bridge is there. Bytes with a framing
 // error (line noise, a break) are dropped here; everything else goes to the decoders, XON and
 // XOFF included (they discard them).
 #pragma once

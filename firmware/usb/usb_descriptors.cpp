@@ -66,7 +66,7 @@ DeviceDescriptor device_descriptor() {
   return DeviceDescriptor{sizeof(DeviceDescriptor),
                           kDeviceDescriptorType,
                           kUsbVersion,
-                          0,  // class, subclass and protocol per interface (hid.md 6.3)
+                          0,  // class, subclass and protocol per interface (docs/bridge.md §3)
                           0,
                           0,
                           kEp0Size,

@@ -1,6 +1,6 @@
 // Every descriptor the bridge gives the host, in one place: device, configuration (interface, HID
 // and endpoint inside), strings, and the report descriptor of protocol/hid_descriptor.h. They
-// follow the identity set last (hid.md 6.1 and 6.3):
+// follow the identity set last (docs/bridge.md §1 and §3):
 //
 // | identity                       | VID:PID   | manufacturer  | product                    |
 // |--------------------------------|-----------|---------------|----------------------------|
@@ -31,7 +31,7 @@ enum StringIndex : uint8_t {
 
 constexpr uint8_t kConfigurationValue = 1;
 
-// hid.md 6.2 and 6.3: one interrupt IN endpoint polled every 1 ms; 8 bytes hold the largest
+// docs/bridge.md §2 and §3: one interrupt IN endpoint polled every 1 ms; 8 bytes hold the largest
 // input report.
 constexpr uint8_t kHidInEndpoint = 0x81;
 constexpr uint8_t kHidInEndpointSize = 8;

@@ -23,7 +23,7 @@ constexpr Micros kSecond = 1000 * kMillisecond;
 
 // What the user does with the device. raw is in wire order and in the device's own units (the
 // values the decoder reports as "raw"); buttons use the decoder's mask numbering
-// (serial-protocols.md 6) for this family.
+// (docs/protocols.md §6) for this family.
 struct PhysicalState {
   std::array<std::int16_t, kAxisCount> raw{};
   std::uint16_t buttons = 0;

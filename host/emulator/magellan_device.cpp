@@ -10,7 +10,7 @@ namespace ballmouse::emulator {
 
 namespace {
 
-// The `v` texts of serial-protocols.md 2.6. The Spaceball 5000's is truncated in the source after
+// The `v` texts of docs/protocols.md §2.6. The Spaceball 5000's is truncated in the source after
 // "3Dconn"; it is completed with the company name only.
 constexpr MagellanModelSpec kModels[] = {
     {"magellan", "  MAGELLAN  Version 5.79  by LOGITECH INC. 10/10/97", false, 0x07FF},
@@ -25,7 +25,7 @@ struct CommandSpec {
   bool queryable;  // `<letter>Q`
 };
 
-// serial-protocols.md 2.3.
+// docs/protocols.md §2.3.
 constexpr CommandSpec kCommands[] = {
     {'m', 1, true, true},  {'c', 2, true, true},  {'p', 2, true, true},  {'q', 2, true, true},
     {'n', 1, true, true},  {'l', 3, true, true},  {'z', 0, true, false}, {'b', 1, true, false},
@@ -39,10 +39,10 @@ const CommandSpec* find_command(char letter) {
   return nullptr;
 }
 
-// serial-protocols.md 2.3: the device cannot send faster than every 40 ms.
+// docs/protocols.md §2.3: the device cannot send faster than every 40 ms.
 constexpr Micros kShortestPeriod = 40 * kMillisecond;
 
-// serial-protocols.md 2.5: with extkey off, `+` and `-` arrive as keys 6 and 7.
+// docs/protocols.md §2.5: with extkey off, `+` and `-` arrive as keys 6 and 7.
 constexpr std::uint16_t kPlusKey = 1 << 9;
 constexpr std::uint16_t kMinusKey = 1 << 10;
 constexpr std::uint16_t kKey6 = 1 << 5;
@@ -184,14 +184,14 @@ void MagellanDevice::apply_setting(char letter, const std::uint8_t* nibbles) {
       settings_.leds = nibbles[0];
       break;
     case 'z':
-      // serial-protocols.md 2.3: rezero; no data is then sent until the cap moves.
+      // docs/protocols.md §2.3: rezero; no data is then sent until the cap moves.
       rest_position_ = state_.raw;
       last_sent_ = {};
       break;
     default:
       break;
   }
-  // serial-protocols.md 2.3: b and f are echoed by their letter alone; the others with the
+  // docs/protocols.md §2.3: b and f are echoed by their letter alone; the others with the
   // values now in force, as their queries answer.
   if (letter == 'b' || letter == 'f' || letter == 'z') {
     send_packet([letter](std::uint8_t* out, std::size_t capacity) {
@@ -243,7 +243,7 @@ void MagellanDevice::answer_query(char letter) {
       });
       break;
     case 'd':
-      // serial-protocols.md 2.3: answered once the min period has expired; extra requests are
+      // docs/protocols.md §2.3: answered once the min period has expired; extra requests are
       // ignored.
       if (!data_query_at_) data_query_at_ = last_input_at_;
       break;

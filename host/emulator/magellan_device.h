@@ -1,4 +1,4 @@
-// Emulated devices of the Magellan family (serial-protocols.md 2, 10): every packet is built with
+// Emulated devices of the Magellan family (docs/protocols.md §2, §10): every packet is built with
 // protocol/magellan_wire.h.
 //
 // Models (make_magellan_device):

@@ -6,7 +6,7 @@
 //   {"t":3.0,"buttons":0}                                  axes stay as they were
 //   {"t":4.0,"event":"self-reset"}      also "power-off" and "power-on"
 //
-// "buttons" uses the decoder's mask numbering for the family (serial-protocols.md 6).
+// "buttons" uses the decoder's mask numbering for the family (docs/protocols.md §6).
 #pragma once
 
 #include <istream>

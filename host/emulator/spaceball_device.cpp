@@ -12,7 +12,7 @@ namespace ballmouse::emulator {
 namespace {
 
 // What tells the emulated models apart. The `flx` firmware is the 4000's; the others speak
-// alpha-3 (serial-protocols.md 1.4, 1.6).
+// alpha-3 (docs/protocols.md §1.4, §1.6).
 struct Profile {
   std::string_view short_name;
   bool flx;

@@ -1,4 +1,4 @@
-// Emulated Spaceballs (serial-protocols.md 1 and 10): a 2003C and a 3003C with alpha-3 firmware,
+// Emulated Spaceballs (docs/protocols.md §1 and §10): a 2003C and a 3003C with alpha-3 firmware,
 // and a 4000 FLX, each with its power-up banner, its answers to every documented command, its
 // button packets and its motion pacing. Every packet is built with protocol/spaceball_wire.h.
 //

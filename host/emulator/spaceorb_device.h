@@ -1,4 +1,4 @@
-// The emulated SpaceOrb 360 (serial-protocols.md 3, 10), short name "spaceorb".
+// The emulated SpaceOrb 360 (docs/protocols.md §3, §10), short name "spaceorb".
 //
 // Implemented:
 // - an `R` banner a short delay after power-up, and at once after a self-reset;

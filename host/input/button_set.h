@@ -1,5 +1,5 @@
 // A set of device buttons numbered 1..256: wide enough for the SpaceMouse Enterprise's key
-// numbers (hid.md 2.4), which go past the 32 that the serial decoders' masks carry.
+// numbers (docs/hid-devices.md §2.4), which go past the 32 that the serial decoders' masks carry.
 // Header-only and dependency-free, so the sculpt core can use it without the input library.
 #pragma once
 

@@ -32,8 +32,8 @@ class HidDevice {
 
 enum class HidOpenError : std::uint8_t {
   none,
-  permission_denied,  // the node exists but this user may not open it (hid.md 11)
-  not_found,          // gone, or its node not there yet (hid.md 10)
+  permission_denied,  // the node exists but this user may not open it (docs/hid-devices.md §9)
+  not_found,          // gone, or its node not there yet (docs/hid-devices.md §8)
   failed,
 };
 
@@ -50,7 +50,7 @@ class HidBackend {
   // Every HID device, 6-DOF or not; select_6dof_devices() picks.
   virtual std::vector<HidDeviceEntry> enumerate() = 0;
   virtual HidOpenResult open(const std::string& path) = 0;
-  // The device's report descriptor, or nothing when it cannot be had (hid.md 8.2).
+  // The device's report descriptor, or nothing when it cannot be had (docs/hid-devices.md §6.2).
   virtual std::optional<std::vector<std::uint8_t>> report_descriptor(
       const HidDeviceEntry& entry) = 0;
 };

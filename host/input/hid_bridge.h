@@ -11,7 +11,8 @@
 
 namespace ballmouse::input {
 
-// The bridges among 6-DOF devices: those whose serial number says "ballmouse" (hid.md 2.8).
+// The bridges among 6-DOF devices: those whose serial number says "ballmouse"
+// (docs/hid-devices.md §2.8).
 std::vector<HidDeviceEntry> find_bridges(std::span<const HidDeviceEntry> devices);
 
 // GET_REPORT(Feature 0x42) and the record's checks. Returns true and fills `settings`, or false

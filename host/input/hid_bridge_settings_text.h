@@ -3,15 +3,14 @@
 //
 // | key           | values                                                                     |
 // |---------------|----------------------------------------------------------------------------|
-// | personality   | spacemouse-pro, generic (hid.md 6.1)                                       |
-// | pro-usb-id    | 256f:c631, 046d:c62b: the ID spacemouse-pro enumerates with                |
-// | axes          | six HID axes, comma-separated, each x, y, z, rx, ry or rz with an optional |
-// |               | "-": the source and sign of HID X, Y, Z, Rx, Ry, Rz in turn               |
-// | sensitivity   | 0.0625 to 16, a multiple of 1/256                                          |
-// | dead-zone     | 0 to 100, HID units of the +-350 range                                     |
-// | dominant-axis | on, off                                                                    |
-// | report-period | 4 to 64 (ms)                                                               |
-// | keep-alive    | on, off                                                                    |
+// | personality   | spacemouse-pro, generic (docs/bridge.md §1) | | pro-usb-id    | 256f:c631,
+// 046d:c62b: the ID spacemouse-pro enumerates with                | | axes          | six HID axes,
+// comma-separated, each x, y, z, rx, ry or rz with an optional | |               | "-": the source
+// and sign of HID X, Y, Z, Rx, Ry, Rz in turn               | | sensitivity   | 0.0625 to 16, a
+// multiple of 1/256                                          | | dead-zone     | 0 to 100, HID
+// units of the +-350 range                                     | | dominant-axis | on, off | |
+// report-period | 4 to 64 (ms)                                                               | |
+// keep-alive    | on, off                                                                    |
 #pragma once
 
 #include <string>

@@ -57,7 +57,7 @@ struct ItemData {
 };
 
 // A minimum is signed as written; a maximum that reads negative over a minimum that does not is
-// an unsigned value in too few bytes (hid.md 8.3).
+// an unsigned value in too few bytes (docs/hid-devices.md §6.3).
 std::int64_t maximum_value(const ItemData& maximum, std::int64_t minimum) {
   const std::int64_t value = maximum.as_signed();
   return value < 0 && minimum >= 0 ? static_cast<std::int64_t>(maximum.value) : value;
@@ -87,7 +87,7 @@ struct GlobalState {
 };
 
 // A Usage or a Usage Minimum..Maximum pair, kept as written until the main item, because a 1-
-// or 2-byte usage takes the usage page in force there (hid.md 8.3).
+// or 2-byte usage takes the usage page in force there (docs/hid-devices.md §6.3).
 struct LocalUsage {
   ItemData first;
   ItemData last;

@@ -1,5 +1,5 @@
-// A HID report descriptor parser (HID 1.11 section 6.2.2; hid.md 8.3): short and long items,
-// the global state with its Push/Pop stack, the local state cleared after every main item,
+// A HID report descriptor parser (HID 1.11 section 6.2.2; docs/hid-devices.md §6.3): short and long
+// items, the global state with its Push/Pop stack, the local state cleared after every main item,
 // collections, and separate bit offsets per (report type, report ID). It says where every
 // Input, Output and Feature field lies; which fields are axes and buttons is hid_layout.h's
 // business.
@@ -48,7 +48,7 @@ constexpr std::uint32_t kHidConstant = 1u << 0;  // Data / Constant
 constexpr std::uint32_t kHidVariable = 1u << 1;  // Array / Variable
 constexpr std::uint32_t kHidRelative = 1u << 2;  // Absolute / Relative
 
-// The limits past which a descriptor is rejected as malformed (hid.md 8.3).
+// The limits past which a descriptor is rejected as malformed (docs/hid-devices.md §6.3).
 constexpr std::size_t kHidMaxPushDepth = 8;
 constexpr std::size_t kHidMaxCollectionDepth = 16;
 constexpr std::size_t kHidMaxLocalUsages = 256;  // Usage items and ranges before one main item

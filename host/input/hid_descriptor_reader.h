@@ -1,7 +1,7 @@
 // Reads the report descriptor of a Linux hidraw node without hidapi, which has no call for it
-// before 0.14 (hid.md 8.2, 9): first the sysfs copy under the node's device directory (readable
-// by anyone, and the kernel's copy after its fix-ups), then the HIDIOCGRDESC ioctl on the node.
-// Elsewhere, and for paths that are no hidraw nodes, there is nothing to read.
+// before 0.14 (docs/hid-devices.md §6.2, §7): first the sysfs copy under the node's device
+// directory (readable by anyone, and the kernel's copy after its fix-ups), then the HIDIOCGRDESC
+// ioctl on the node. Elsewhere, and for paths that are no hidraw nodes, there is nothing to read.
 #pragma once
 
 #include <cstdint>

@@ -1,5 +1,6 @@
 // What `ballmouse devices` shows for HID, and how every HID user finds a device's layout: the
-// report descriptor when it can be had and parses, the VID:PID table otherwise (hid.md 8.2).
+// report descriptor when it can be had and parses, the VID:PID table otherwise
+// (docs/hid-devices.md §6.2).
 #pragma once
 
 #include <span>
@@ -25,9 +26,9 @@ struct HidSurveyEntry {
   std::string access_problem;                // the open's message otherwise
 };
 
-// Every 6-DOF device (select_6dof_devices) that declares axes (hid.md 8.1), each opened once
-// and closed again to learn whether it can be: a hidraw node without the udev rule answers
-// "permission denied: install the udev rule" (hid.md 11).
+// Every 6-DOF device (select_6dof_devices) that declares axes (docs/hid-devices.md §6.1), each
+// opened once and closed again to learn whether it can be: a hidraw node without the udev rule
+// answers "permission denied: install the udev rule" (docs/hid-devices.md §9).
 std::vector<HidSurveyEntry> survey_hid_devices(HidBackend& backend,
                                                std::span<const UsbId> extra_ids = {});
 

@@ -12,13 +12,14 @@ namespace {
 
 // Button bitmaps of section 3 and 2.6, bit n - 1 = Button usage n.
 constexpr std::uint32_t kTwoButtons = 0x00000003;
-constexpr std::uint32_t kSpaceMouseProButtons = 0x07C0F137;  // hid.md 2.4
+constexpr std::uint32_t kSpaceMouseProButtons = 0x07C0F137;  // docs/hid-devices.md §2.4
 constexpr std::uint32_t kThirtyOneButtons = 0x7FFFFFFF;
-constexpr std::uint8_t kEnterpriseKeyReport = 0x1C;  // hid.md 2.4; 0x1D is on the vendor page
+// docs/hid-devices.md §2.4; 0x1D is on the vendor page.
+constexpr std::uint8_t kEnterpriseKeyReport = 0x1C;
 
 using Layout = HidTableLayout;
 
-// hid.md section 3, the 6-DOF rows, and the bridge's generic ID (6.1).
+// docs/hid-devices.md §3, the 6-DOF rows, and the bridge's generic ID (docs/bridge.md §1).
 constexpr std::array kKnownDevices = {
     HidKnownDevice{0x046D, 0xC603, "SpaceMouse Plus XT USB", Layout::unknown, 0, 0},
     HidKnownDevice{0x046D, 0xC605, "CadMan", Layout::unknown, 0, 0},
@@ -55,15 +56,16 @@ constexpr std::array kKnownDevices = {
                    Layout::split, 0x0000FFFF, 0},
 };
 
-// The 046D entries of section 3 that spacenavd flips (hid.md 2.8).
+// The 046D entries of section 3 that spacenavd flips (docs/hid-devices.md §2.8).
 constexpr std::array<std::uint16_t, 9> kLogitechUsbFrameProducts = {
     0xC605, 0xC621, 0xC623, 0xC625, 0xC626, 0xC627, 0xC628, 0xC629, 0xC62B};
 
-// CadMouse family, Keyboard Pro, Numpad Pro and "lipari" (hid.md 3).
+// CadMouse family, Keyboard Pro, Numpad Pro and "lipari" (docs/hid-devices.md §3).
 constexpr std::array<std::uint16_t, 11> k3DconnexionNon6DofProducts = {
     0xC650, 0xC651, 0xC654, 0xC655, 0xC656, 0xC657, 0xC658, 0xC664, 0xC665, 0xC668, 0xC62C};
 
-// When the layout is unknown and so are the buttons: a 2-byte button report (hid.md 8.2).
+// When the layout is unknown and so are the buttons: a 2-byte button report
+// (docs/hid-devices.md §6.2).
 constexpr std::uint32_t kGuessedButtons = 0x0000FFFF;
 
 template <std::size_t n>

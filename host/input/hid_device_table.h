@@ -1,7 +1,7 @@
-// What is known about HID 6-DOF devices by VID:PID (hid.md 3): names, layouts for when no
-// report descriptor can be had (hid.md 8.2), which devices are no 6-DOF devices at all
-// (hid.md 8.1), and which get the rule from the 3Dconnexion USB frame to the canonical one
-// (hid.md 2.8).
+// What is known about HID 6-DOF devices by VID:PID (docs/hid-devices.md §3): names, layouts for
+// when no report descriptor can be had (docs/hid-devices.md §6.2), which devices are no 6-DOF
+// devices at all (docs/hid-devices.md §6.1), and which get the rule from the 3Dconnexion USB frame
+// to the canonical one (docs/hid-devices.md §2.8).
 #pragma once
 
 #include <cstdint>
@@ -13,7 +13,7 @@ namespace ballmouse::input {
 
 constexpr std::uint16_t kLogitechVendorId = 0x046D;
 constexpr std::uint16_t k3DconnexionVendorId = 0x256F;
-// The bridge's generic personality: a pid.codes test ID (hid.md 6.1).
+// The bridge's generic personality: a pid.codes test ID (docs/bridge.md §1).
 constexpr std::uint16_t kPidCodesVendorId = 0x1209;
 constexpr std::uint16_t kBridgeGenericProductId = 0x0001;
 
@@ -28,28 +28,28 @@ struct HidKnownDevice {
   std::uint8_t button_array_report;  // a report of key numbers on the Button page, 0 for none
 };
 
-// A 6-DOF device of hid.md section 3, or the bridge's generic ID; nullptr for anything else.
+// A 6-DOF device of docs/hid-devices.md §3, or the bridge's generic ID; nullptr for anything else.
 const HidKnownDevice* find_known_hid_device(std::uint16_t vendor_id, std::uint16_t product_id);
 
-// True for exactly the devices of hid.md 2.8 whose HID frame is the 3Dconnexion USB frame: the
-// 046D PIDs spacenavd flips, every 256F PID and the bridge in both personalities.
+// True for exactly the devices of docs/hid-devices.md §2.8 whose HID frame is the 3Dconnexion USB
+// frame: the 046D PIDs spacenavd flips, every 256F PID and the bridge in both personalities.
 bool uses_usb_frame(std::uint16_t vendor_id, std::uint16_t product_id);
 
 // kUsbAxisMap for those, kIdentityAxisMap (values passed through) for the rest.
 const AxisMap& hid_frame_map(std::uint16_t vendor_id, std::uint16_t product_id);
 
-// The CadMouse, keyboard and other PIDs of hid.md 3 that share 3Dconnexion's VID but have no
-// axes.
+// The CadMouse, keyboard and other PIDs of docs/hid-devices.md §3 that share 3Dconnexion's VID but
+// have no axes.
 bool is_known_non_6dof(std::uint16_t vendor_id, std::uint16_t product_id);
 
-// The allow-list for devices that enumerate without usage page and usage (hid.md 8.1 step 3):
-// the 046D PIDs of section 3, any 256F PID that is not a known non-6-DOF one, the bridge's
+// The allow-list for devices that enumerate without usage page and usage (docs/hid-devices.md §6.1
+// step 3): the 046D PIDs of section 3, any 256F PID that is not a known non-6-DOF one, the bridge's
 // generic ID.
 bool is_6dof_vendor_product(std::uint16_t vendor_id, std::uint16_t product_id);
 
-// The layout to use when a device's descriptor cannot be had (hid.md 8.2): the bridge's own
-// descriptor for a bridge (told by its serial number), the table's entry for a known device,
-// otherwise the guess (split with a 2-byte button report unless report 1 brings 12 bytes).
+// The layout to use when a device's descriptor cannot be had (docs/hid-devices.md §6.2): the
+// bridge's own descriptor for a bridge (told by its serial number), the table's entry for a known
+// device, otherwise the guess (split with a 2-byte button report unless report 1 brings 12 bytes).
 HidLayout fallback_layout(std::uint16_t vendor_id, std::uint16_t product_id, bool is_bridge);
 
 }  // namespace ballmouse::input

@@ -1,4 +1,5 @@
-// Which of the HID devices that enumeration reports are 6-DOF devices, each once (hid.md 8.1).
+// Which of the HID devices that enumeration reports are 6-DOF devices, each once
+// (docs/hid-devices.md §6.1).
 #pragma once
 
 #include <cstdint>
@@ -36,7 +37,8 @@ struct HidDeviceEntry {
 std::vector<HidDeviceEntry> select_6dof_devices(std::span<const HidDeviceEntry> entries,
                                                 std::span<const UsbId> extra_ids = {});
 
-// The bridge, in either personality, has a serial number starting with "ballmouse" (hid.md 2.8).
+// The bridge, in either personality, has a serial number starting with "ballmouse"
+// (docs/hid-devices.md §2.8).
 bool is_ballmouse_bridge(const HidDeviceEntry& entry);
 
 // "256f:c631" and "256f:c631 /dev/hidraw3".

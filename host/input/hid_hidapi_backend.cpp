@@ -11,7 +11,7 @@
 namespace ballmouse::input {
 namespace {
 
-// hidapi 0.14 added hid_get_report_descriptor (hid.md 8.2).
+// hidapi 0.14 added hid_get_report_descriptor (docs/hid-devices.md §6.2).
 #if defined(HID_API_VERSION) && HID_API_VERSION >= HID_API_MAKE_VERSION(0, 14, 0)
 #define BALLMOUSE_HIDAPI_HAS_REPORT_DESCRIPTOR 1
 #else
@@ -71,7 +71,7 @@ class HidapiDevice : public HidDevice {
 constexpr const char* kPermissionDenied =
     "permission denied: install the udev rule (70-ballmouse.rules, see README \"Permissions\")";
 
-// hidapi says only that the open failed; the node itself says why (hid.md 11).
+// hidapi says only that the open failed; the node itself says why (docs/hid-devices.md §9).
 HidOpenResult open_failure(const std::string& path) {
   HidOpenResult result;
   if (!path.empty() && path.front() == '/' && ::access(path.c_str(), R_OK | W_OK) != 0) {

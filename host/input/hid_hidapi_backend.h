@@ -1,5 +1,5 @@
-// The HID backend on hidapi (the hidraw backend on Linux: hid.md 9). Programs link hidapi; the
-// bridge test links the simulated bridge's test-only hidapi in its place.
+// The HID backend on hidapi (the hidraw backend on Linux: docs/hid-devices.md §7). Programs link
+// hidapi; the bridge test links the simulated bridge's test-only hidapi in its place.
 #pragma once
 
 #include <functional>

@@ -46,7 +46,8 @@ class LibusbHotplugSignal : public HidRescanSignal {
   }
 
  private:
-  // Runs inside libusb's event handling: no libusb calls here, only the flag (hid.md 10).
+  // Runs inside libusb's event handling: no libusb calls here, only the flag
+  // (docs/hid-devices.md §8).
   static int LIBUSB_CALL on_hotplug(libusb_context*, libusb_device*, libusb_hotplug_event,
                                     void* user_data) {
     auto* self = static_cast<LibusbHotplugSignal*>(user_data);

@@ -1,6 +1,6 @@
-// When to look for HID devices again (hid.md 10). hidapi 0.13 has no hot-plug, so libusb's
-// hot-plug callbacks serve as the signal to re-enumerate through hidapi; the device itself is
-// never opened through libusb, which would detach its HID driver.
+// When to look for HID devices again (docs/hid-devices.md §8). hidapi 0.13 has no hot-plug, so
+// libusb's hot-plug callbacks serve as the signal to re-enumerate through hidapi; the device itself
+// is never opened through libusb, which would detach its HID driver.
 #pragma once
 
 #include <memory>

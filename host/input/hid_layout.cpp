@@ -7,7 +7,7 @@ namespace ballmouse::input {
 namespace {
 
 constexpr HidUsage kMultiAxisController = hid_usage(kGenericDesktopPage, kMultiAxisControllerUsage);
-constexpr std::int64_t kStandardAxisMaximum = 350;  // hid.md 2.1
+constexpr std::int64_t kStandardAxisMaximum = 350;  // docs/hid-devices.md §2.1
 constexpr std::uint32_t kStandardAxisBits = 16;
 constexpr std::uint8_t kStandardButtonReport = 3;
 
@@ -50,7 +50,7 @@ HidField button_bitmap(std::uint8_t report_id, std::uint32_t first_bit, std::uin
   return field;
 }
 
-// Six 16-bit key numbers on the Button page, 0 meaning none (hid.md 2.4).
+// Six 16-bit key numbers on the Button page, 0 meaning none (docs/hid-devices.md §2.4).
 HidField key_number_array(std::uint8_t report_id) {
   HidField field;
   field.report_id = report_id;

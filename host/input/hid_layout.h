@@ -1,6 +1,6 @@
 // Where a 6-DOF device puts its six axes and its buttons: found in a parsed report descriptor,
-// or, for a device whose descriptor cannot be had, one of the standard layouts of hid.md 2.2 and
-// 2.3 (hid_device_table.h picks which).
+// or, for a device whose descriptor cannot be had, one of the standard layouts of
+// docs/hid-devices.md §2.2 and §2.3 (hid_device_table.h picks which).
 #pragma once
 
 #include <array>
@@ -16,14 +16,14 @@ namespace ballmouse::input {
 
 enum class HidLayoutOrigin : std::uint8_t {
   descriptor,  // parsed from the device's own report descriptor
-  table,       // the VID:PID table (hid.md 3)
+  table,       // the VID:PID table (docs/hid-devices.md §3)
   guess,       // an unknown device without a descriptor: split or combined decided by what
-               // arrives (hid.md 8.2)
+               // arrives (docs/hid-devices.md §6.2)
 };
 
 const char* layout_origin_name(HidLayoutOrigin origin);  // "descriptor", "table", "guess"
 
-// Which of the two layouts of hid.md 2.2 and 2.3.
+// Which of the two layouts of docs/hid-devices.md §2.2 and §2.3.
 enum class HidLayoutShape : std::uint8_t { split, combined };
 
 // One axis: a single value of an Input field.
@@ -33,7 +33,8 @@ struct HidAxisField {
   std::uint32_t bit_size = 0;
   std::int64_t logical_minimum = 0;
   std::int64_t logical_maximum = 0;
-  // Multi-axis controllers report positions whatever this flag says (hid.md 5); kept to be shown.
+  // Multi-axis controllers report positions whatever this flag says (docs/hid-devices.md §5); kept
+  // to be shown.
   bool relative = false;
 };
 
@@ -49,9 +50,9 @@ struct HidLayout {
   // In HID order: X, Y, Z, Rx, Ry, Rz; an axis the device lacks stays empty.
   std::array<std::optional<HidAxisField>, kAxisCount> axes;
   // Input fields with Button-page usages: bitmaps (Variable) and key-number arrays (Array).
-  // Fields on other pages, vendor bit fields included, are no buttons (hid.md 8.3).
+  // Fields on other pages, vendor bit fields included, are no buttons (docs/hid-devices.md §6.3).
   std::vector<HidField> button_fields;
-  // Every input report, so that short reads can be told from whole ones (hid.md 8.4).
+  // Every input report, so that short reads can be told from whole ones (docs/hid-devices.md §6.4).
   std::vector<HidReport> input_reports;
 
   bool has_axes() const;
@@ -64,10 +65,11 @@ struct HidLayout {
 // input fields when it has none. The first field that carries an axis usage wins.
 HidLayout find_hid_layout(const HidDescriptor& descriptor);
 
-// The standard layouts, 16-bit axes of logical -350..350 (hid.md 2.1-2.3): report 1 (X, Y, Z)
-// and 2 (Rx, Ry, Rz), or report 1 with all six; report 3 the bitmap with the usages set in
-// `button_usages` (bit n - 1 = Button usage n) at bit n - 1; when `button_array_report` is not
-// 0, that report holds six 16-bit key numbers (the Enterprise's report 0x1C, hid.md 2.4).
+// The standard layouts, 16-bit axes of logical -350..350 (docs/hid-devices.md §2.1 to §2.3): report
+// 1 (X, Y, Z) and 2 (Rx, Ry, Rz), or report 1 with all six; report 3 the bitmap with the usages set
+// in `button_usages` (bit n - 1 = Button usage n) at bit n - 1; when `button_array_report` is not
+// 0, that report holds six 16-bit key numbers (the Enterprise's report 0x1C,
+// docs/hid-devices.md §2.4).
 HidLayout standard_hid_layout(HidLayoutShape shape, std::uint32_t button_usages,
                               std::uint8_t button_array_report, HidLayoutOrigin origin);
 

@@ -6,7 +6,8 @@
 namespace ballmouse::input {
 namespace {
 
-// Little-endian bit order (hid.md conventions); the caller keeps offset + size within payload.
+// Little-endian bit order (docs/hid-devices.md conventions); the caller keeps offset + size within
+// payload.
 std::uint64_t read_bits(std::span<const std::uint8_t> payload, std::uint32_t offset,
                         std::uint32_t size) {
   std::uint64_t value = 0;
@@ -21,7 +22,7 @@ bool fits(std::span<const std::uint8_t> payload, std::uint64_t offset, std::uint
   return size <= 32 && offset + size <= std::uint64_t{payload.size()} * 8;
 }
 
-// A negative logical minimum makes the field signed (hid.md 8.3).
+// A negative logical minimum makes the field signed (docs/hid-devices.md §6.3).
 std::int64_t field_value(std::uint64_t bits, std::uint32_t size, bool is_signed) {
   if (is_signed && size != 0 && (bits >> (size - 1) & 1) != 0) {
     return static_cast<std::int64_t>(bits) - (std::int64_t{1} << size);
@@ -113,7 +114,7 @@ HidReportDecoder::Update HidReportDecoder::decode(std::span<const std::uint8_t> 
 }
 
 // An unknown device without a descriptor is taken as split until report 1 proves it combined
-// by bringing all six axes (hid.md 8.2).
+// by bringing all six axes (docs/hid-devices.md §6.2).
 void HidReportDecoder::settle_guess(std::uint8_t report_id, std::size_t payload_length) {
   if (guess_settled_) return;
   if (report_id == 2) {

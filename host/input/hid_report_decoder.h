@@ -1,14 +1,15 @@
 // Input reports of a HID 6-DOF device, as hidapi reads them, into motion in the canonical frame
-// and a set of buttons (hid.md 8.4):
+// and a set of buttons (docs/hid-devices.md §6.4):
 //  - the six axes are kept as state; with a split layout, motion starts once every report that
 //    carries axes has been seen, and from then on every axis report gives motion with the whole
 //    updated state, even when nothing changed;
 //  - the buttons are the union of every Button-page bit and key number, button n for Button
-//    usage n (1..256: enough for the Enterprise's key numbers, hid.md 2.4, which go past 32);
+//    usage n (1..256: enough for the Enterprise's key numbers, docs/hid-devices.md §2.4, which go
+//    past 32);
 //  - reports with an unknown ID, and reports shorter than the layout says, change nothing;
 //    longer ones are fine (Windows pads reads to the longest input report).
-// Axis values stay in the device's logical units: the frame rule of hid.md 2.8 swaps and
-// negates them, nothing scales them.
+// Axis values stay in the device's logical units: the frame rule of docs/hid-devices.md §2.8 swaps
+// and negates them, nothing scales them.
 #pragma once
 
 #include <array>
@@ -39,7 +40,7 @@ class HidReportDecoder {
   // One report, its ID byte first when the layout uses report IDs.
   Update decode(std::span<const std::uint8_t> report);
 
-  // Canonical frame (serial-protocols.md 5), device units, clamped to 16 bits.
+  // Canonical frame (docs/protocols.md §5), device units, clamped to 16 bits.
   const std::array<std::int16_t, kAxisCount>& axes() const { return canonical_; }
   const ButtonSet& buttons() const { return buttons_; }
   const HidLayout& layout() const { return layout_; }

@@ -9,7 +9,7 @@
 namespace ballmouse::input {
 namespace {
 
-// hid.md 8.4 asks for 64 bytes; a bigger declared report gets what it needs.
+// docs/hid-devices.md §6.4 asks for 64 bytes; a bigger declared report gets what it needs.
 constexpr std::size_t kMinimumReadBuffer = 64;
 
 InputEvent make_event(InputEvent::Kind kind, std::string device) {
@@ -150,7 +150,7 @@ bool HidSource::try_open(const HidDeviceEntry& entry, std::vector<InputEvent>& o
     problem.message = descriptor_problem + "; using the VID:PID table";
     out.push_back(std::move(problem));
   }
-  // A receiver's keyboard or mouse interface, say (hid.md 8.1).
+  // A receiver's keyboard or mouse interface, say (docs/hid-devices.md §6.1).
   if (!layout.has_axes()) return false;
 
   device_ = std::move(opened.device);
@@ -206,7 +206,7 @@ void HidSource::handle_report(std::span<const std::uint8_t> report, std::vector<
   }
 }
 
-// Reports stopped with the cap off-centre (hid.md 5): take it as released.
+// Reports stopped with the cap off-centre (docs/hid-devices.md §5): take it as released.
 void HidSource::decay_motion(Clock::time_point now, std::vector<InputEvent>& out) {
   if (!moving_ || now - last_axis_report_ < options_.motion_timeout) return;
   moving_ = false;

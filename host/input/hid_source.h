@@ -3,13 +3,14 @@
 //
 //  - With no device open it re-enumerates on every rescan signal (libusb hot-plug) and on a
 //    timer; after a signal or an unplug it retries quickly for a while, because the hidraw node
-//    and its permissions appear after the USB device does (hid.md 10).
+//    and its permissions appear after the USB device does (docs/hid-devices.md §8).
 //  - The layout comes from the device's report descriptor, or from the VID:PID table when there
-//    is none (hid.md 8.2); an interface that declares no axes is passed over (hid.md 8.1).
+//    is none (docs/hid-devices.md §6.2); an interface that declares no axes is passed over
+//    (docs/hid-devices.md §6.1).
 //  - A read error means the device is gone: it reports the disconnection, releases motion and
 //    buttons, and looks for the device again.
 //  - When reports stop while the axes are off-centre, motion decays to zero after
-//    motion_timeout (hid.md 5).
+//    motion_timeout (docs/hid-devices.md §5).
 //  - "permission denied: install the udev rule" is reported once per device, as an error.
 #pragma once
 
@@ -30,8 +31,8 @@ namespace ballmouse::input {
 
 struct HidSourceOptions {
   std::string path;              // only this device; empty: the first 6-DOF device found
-  std::vector<UsbId> extra_ids;  // the user's additions to the allow-list (hid.md 8.1)
-  std::chrono::milliseconds rescan_period{1000};  // hid.md 10: 0.5-1 s is cheap
+  std::vector<UsbId> extra_ids;  // user-added IDs for the allow-list (docs/hid-devices.md §6.1)
+  std::chrono::milliseconds rescan_period{1000};  // docs/hid-devices.md §8: 0.5-1 s is cheap
   std::chrono::milliseconds retry_period{100};
   std::chrono::milliseconds retry_window{2000};  // spacenavd waits 1 s after a uevent
   std::chrono::milliseconds motion_timeout{150};

@@ -14,14 +14,14 @@
 
 namespace ballmouse::input::serial {
 
-// 9600 baud throughout (serial-protocols.md 8.4).
+// 9600 baud throughout (docs/protocols.md §8.4).
 constexpr int kBaudRate = 9600;
 // How long a write may wait for the driver to take its bytes.
 constexpr std::chrono::milliseconds kWriteTimeout{100};
 
 enum class FlowControl : std::uint8_t { none, xon_xoff, rts_cts };
 
-// One family's framing and control lines (serial-protocols.md 1.1, 2.1, 3.1); 8 data bits and
+// One family's framing and control lines (docs/protocols.md §1.1, §2.1, §3.1); 8 data bits and
 // no parity for all. A line that is not asserted here is left as the driver has it (RTS under
 // RTS/CTS flow control is the driver's to drive).
 struct LineParameters {

@@ -1,4 +1,4 @@
-// A serial port, with the line settings of the three families (serial-protocols.md 1.1, 2.1,
+// A serial port, with the line settings of the three families (docs/protocols.md §1.1, §2.1,
 // 3.1). Real ports go through libserialport; any other tty, and one that libserialport refuses
 // because a modem-line ioctl answers ENOTTY (a pseudo-terminal from `ballmouse emulate`, socat or
 // tty0tty; some USB-serial drivers: host-notes.md 5.3), through plain termios, with the same
@@ -34,7 +34,7 @@ class SerialPort {
   // "libserialport" or "termios": the way open() chose; empty while closed.
   std::string_view backend_name() const;
 
-  // 9600 baud throughout (serial-protocols.md 8.4); the framing, flow control and the DTR/RTS
+  // 9600 baud throughout (docs/protocols.md §8.4); the framing, flow control and the DTR/RTS
   // levels are the family's.
   bool set_line(LineSetting line);
 

@@ -59,7 +59,7 @@ std::string keep_alive_query(Family family) {
   return std::string(reinterpret_cast<const char*>(buffer), length);
 }
 
-// serial-protocols.md 2.3: the `m` reply's nibble is the mode; ours is translation + rotation.
+// docs/protocols.md §2.3: the `m` reply's nibble is the mode; ours is translation + rotation.
 bool magellan_left_3d_mode(const Event& echo) {
   if (echo.header != 'm' || echo.text_length < 1 || !magellan_is_nibble_char(echo.text[0])) {
     return false;
@@ -245,7 +245,7 @@ void SerialSession::found(Family family, std::uint32_t now_ms, std::vector<PortA
       break;
   }
   // The prober found a Spaceball by its reset banner (sent or unsolicited): the init waits for
-  // the banner's end (serial-protocols.md 1.6).
+  // the banner's end (docs/protocols.md §1.6).
   initializer_.start(family, compressed_, family == Family::spaceball, now_ms);
   info_ = DeviceInfo{family, Model::unknown, Lefty::unknown, {}};
   device_ = serial_device_label(info_) + " on " + port_;
@@ -277,7 +277,7 @@ void SerialSession::decode(std::uint8_t byte, std::uint32_t now_ms, Clock::time_
 void SerialSession::handle(const Event& event, std::uint32_t now_ms, Clock::time_point now,
                            std::vector<InputEvent>& events) {
   initializer_.on_event(event, now_ms);
-  // Until the init has rezeroed the device (serial-protocols.md 1.6, 2.7), its values are
+  // Until the init has rezeroed the device (docs/protocols.md §1.6, §2.7), its values are
   // relative to a stale zero; the init's key query reports the buttons once it is done.
   const bool input = event.type == EventType::motion || event.type == EventType::buttons;
   if (input && !connected_) return;

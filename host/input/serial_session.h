@@ -1,5 +1,5 @@
 // The protocol side of the serial source, without I/O: finds the family on a freshly opened
-// port (protocol/prober.h, serial-protocols.md 8.4), brings the device up and keeps it there
+// port (protocol/prober.h, docs/protocols.md §8.4), brings the device up and keeps it there
 // (protocol/initializer.h: re-init after a reset banner, the 4000's mode refresh), decodes with
 // the family's decoder, and turns the decoder's events into InputEvents.
 //
@@ -42,7 +42,7 @@ struct PortAction {
 class SerialSession {
  public:
   // `port` names the port in event texts. `compressed` asks a Magellan for the compressed data
-  // format (serial-protocols.md 2.4), as a Turbo unit or a serial Spaceball 5000 prefers.
+  // format (docs/protocols.md §2.4), as a Turbo unit or a serial Spaceball 5000 prefers.
   SerialSession(std::string port, bool compressed);
 
   // The port has just been opened: forget any device and start probing.

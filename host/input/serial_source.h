@@ -19,7 +19,7 @@
 namespace ballmouse::input {
 
 struct SerialOptions {
-  // Ask a Magellan for the compressed data format (serial-protocols.md 2.4).
+  // Ask a Magellan for the compressed data format (docs/protocols.md §2.4).
   bool compressed = false;
 };
 

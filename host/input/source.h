@@ -21,7 +21,7 @@ using Clock = std::chrono::steady_clock;
 
 struct InputEvent {
   enum class Kind {
-    motion,     // axes: canonical frame (serial-protocols.md 5), device units
+    motion,     // axes: canonical frame (docs/protocols.md §5), device units
     buttons,    // buttons: the whole set held now
     connected,  // a device appeared (or reappeared); device and message describe it
     disconnected,

@@ -1,5 +1,5 @@
 // spacenavd's events through libspnav, for users who already run spacenavd. spacenavd passes
-// axes through in the Spaceball frame, which is the canonical one (serial-protocols.md 4, 5), so
+// axes through in the Spaceball frame, which is the canonical one (docs/protocols.md §4, §5), so
 // they come out as they arrive; buttons are rebuilt into a mask from its press and release
 // events.
 //

@@ -1,7 +1,8 @@
 // `ballmouse bridge get [--json] | set KEY VALUE | reset`, each with [--path PATH] before or after
 // the verb: reads and writes the bridge's settings through its feature report 0x42
 // (protocol/bridge_settings.h). A value is checked before any bridge is looked for.
-// The bridge is the HID 6-DOF device whose serial number starts with "ballmouse" (hid.md 2.8);
+// The bridge is the HID 6-DOF device whose serial number starts with "ballmouse"
+// (docs/hid-devices.md §2.8);
 // --path picks one when there are several.
 #include <iostream>
 #include <memory>

@@ -49,7 +49,7 @@ std::vector<emulator::ScriptStep> load_script(const std::string& path, Family fa
 }
 
 // The devices whose data format is the compressed one by default: ask for it, as a host
-// would that knows the unit (serial-protocols.md 2.4).
+// would that knows the unit (docs/protocols.md §2.4).
 bool prefers_compressed(const std::string& model) {
   return model == "magellan-turbo" || model == "spaceball5000";
 }

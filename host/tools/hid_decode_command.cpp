@@ -2,7 +2,7 @@
 // descriptor (raw binary, or hex text with any whitespace), prints the layout it found on
 // stderr, then decodes input reports (hex text, one a line, the report ID first when the
 // descriptor uses IDs) into JSON lines on stdout in the schema of `ballmouse decode`
-// (hid.md 8.5):
+// (docs/hid-devices.md §6.5):
 //   {"type":"motion","axes":[tx,ty,tz,rx,ry,rz]}  canonical frame, device units
 //   {"type":"buttons","mask":N}                    bit n - 1 = Button usage n, on change
 // A malformed descriptor is one line on stderr and exit status 1.
@@ -70,7 +70,7 @@ std::optional<std::vector<std::uint8_t>> parse_hex(const std::string& text) {
   return bytes;
 }
 
-// "0x256f" is hexadecimal, "9583" decimal (hid.md 8.5).
+// "0x256f" is hexadecimal, "9583" decimal (docs/hid-devices.md §6.5).
 std::optional<std::uint16_t> parse_usb_id(const std::string& text) {
   const bool hex = text.size() > 2 && text[0] == '0' && (text[1] == 'x' || text[1] == 'X');
   const std::string digits = hex ? text.substr(2) : text;
@@ -92,8 +92,8 @@ std::string motion_line(const HidReportDecoder& decoder) {
   return to_json_line(line);
 }
 
-// Written by hand: the Enterprise's key numbers go past 64 bits (hid.md 2.4), past what a JSON
-// library's integers hold, and JSON numbers may have any number of digits.
+// Written by hand: the Enterprise's key numbers go past 64 bits (docs/hid-devices.md §2.4), past
+// what a JSON library's integers hold, and JSON numbers may have any number of digits.
 std::string buttons_line(const HidReportDecoder& decoder) {
   return R"({"type":"buttons","mask":)" + input::button_mask_decimal(decoder.buttons()) + "}";
 }
@@ -142,7 +142,7 @@ int run_hid_decode(const HidDecodeOptions& options) {
   input::HidLayout layout = input::find_hid_layout(descriptor);
   const bool usb_frame = vendor_id && input::uses_usb_frame(*vendor_id, *product_id);
   std::cerr << input::describe_layout(layout)
-            << (usb_frame ? "frame: 3Dconnexion USB frame to canonical (hid.md 2.8)\n"
+            << (usb_frame ? "frame: 3Dconnexion USB frame to canonical (docs/hid-devices.md §2.8)\n"
                           : "frame: HID values passed through unchanged\n");
 
   std::ifstream reports_file;

@@ -1,6 +1,6 @@
 // The emulated Magellan-family devices, driven in simulated time by a small host that sends the
 // recommended init (protocol/magellan_commands.h) and decodes everything with MagellanDecoder.
-// Behaviour per serial-protocols.md 2.3-2.7 and 10.
+// Behaviour per docs/protocols.md §2.3 to §2.7 and §10.
 #include "host/emulator/magellan_device.h"
 
 #include <gtest/gtest.h>

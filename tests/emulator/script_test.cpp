@@ -38,7 +38,7 @@ TEST(Script, ReadsRawButtonsAndEventsSortedByTime) {
 }
 
 TEST(Script, CanonicalAxesBecomeWireOrderOfTheFamily) {
-  // serial-protocols.md 5: Magellan canonical = [X, Y, -Z, A, B, -C].
+  // docs/protocols.md §5: Magellan canonical = [X, Y, -Z, A, B, -C].
   const auto magellan = parse("{\"t\":0,\"axes\":[1,2,3,4,5,6]}", Family::magellan);
   EXPECT_EQ(*magellan[0].raw, (std::array<std::int16_t, 6>{1, 2, -3, 4, 5, -6}));
   const auto spaceball = parse("{\"t\":0,\"axes\":[1,2,3,4,5,6]}", Family::spaceball);

@@ -1,7 +1,7 @@
 // The emulated Spaceballs, end to end in simulated time: a small host built from the project's
-// encoders resets, identifies and initialises each model (serial-protocols.md 1.6), and
+// encoders resets, identifies and initialises each model (docs/protocols.md §1.6), and
 // everything the device sends goes through the project's decoder. The behaviours checked are
-// those of serial-protocols.md 1.4-1.7 and 10.
+// those of docs/protocols.md §1.4 to §1.7 and §10.
 #include "host/emulator/spaceball_device.h"
 
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
 // The emulated SpaceOrb 360 against the SpaceOrb decoder, in simulated time
-// (serial-protocols.md 3, 10): what a host sees after power-up, while the ball is pushed and
+// (docs/protocols.md §3, §10): what a host sees after power-up, while the ball is pushed and
 // released, and in answer to every documented command.
 #include "host/emulator/spaceorb_device.h"
 

@@ -143,7 +143,7 @@ TEST(VirtualHost, SelfResetBallIsReinitialisedWithoutAnotherReset) {
   for (const Event& event : session.events)
     resets += event.type == EventType::reset;
   EXPECT_EQ(resets, 2) << "the reset answering the probe, then the self-reset";
-  // serial-protocols.md 1.6: only the probe's reset is ever sent.
+  // docs/protocols.md §1.6: only the probe's reset is ever sent.
   std::size_t probes = 0;
   for (std::size_t at = session.host_bytes.find('@'); at != std::string::npos;
        at = session.host_bytes.find('@', at + 1)) {

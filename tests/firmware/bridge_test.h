@@ -38,7 +38,7 @@ inline Family model_family(std::string_view model) {
 }
 
 // From power-up to a device the bridge has detected and initialised: the prober's rounds
-// (serial-protocols.md 8.4; Spaceball settle 1 s and reply 2 s, Magellan reply 1 s, SpaceOrb
+// (docs/protocols.md §8.4; Spaceball settle 1 s and reply 2 s, Magellan reply 1 s, SpaceOrb
 // listen 1.5 s), the device's own start-up (a 4000 FLX takes 2 s) and the init, with margin.
 inline Cycles ready_within(std::string_view model) {
   switch (model_family(model)) {

@@ -1,5 +1,5 @@
 // The bridge as a USB device: Linux's enumeration with every descriptor checked (firmware-sim.md
-// 4.3, hid.md 6.3), how soon it is up, and what it does with requests it does not know.
+// 4.3, docs/bridge.md §3), how soon it is up, and what it does with requests it does not know.
 #include <gtest/gtest.h>
 
 #include "tests/firmware/bridge_test.h"

@@ -1,4 +1,4 @@
-// The Magellan's CTS (firmware/README.md, "Serial side"): a cable without the line still gets
+// The Magellan's CTS (docs/bridge.md §7.1): a cable without the line still gets
 // the bridge's commands after the 500 ms time-out, and a device that has asserted CTS is obeyed
 // from then on, however long it holds the line off.
 #include <gtest/gtest.h>

@@ -1,6 +1,6 @@
 // Motion and buttons end to end, for every emulated model: what the device sends goes through
 // the real firmware and comes out of the interrupt IN endpoint as the protocol decoder and
-// protocol/bridge_mapping.h say it must (hid.md 6.4, 6.5, 7).
+// protocol/bridge_mapping.h say it must (docs/bridge.md §4.2, §5, §4.1).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -71,7 +71,7 @@ TEST_P(MotionTest, WithoutKeepAliveEveryValueIsExact) {
   }
 }
 
-// hid.md 6.5 and firmware/README.md: while the cap is held off-centre, reports 1 and 2
+// docs/bridge.md §5: while the cap is held off-centre, reports 1 and 2
 // alternate at the report period, every other repeat jiggled by one count on the non-zero
 // axes only.
 TEST_P(MotionTest, HeldCapRepeatsAtTheReportPeriodWithTheKeepAlive) {
@@ -97,7 +97,7 @@ TEST_P(MotionTest, HeldCapRepeatsAtTheReportPeriodWithTheKeepAlive) {
   }
   // 125 a second at 8 ms; a device packet in the window may add a report out of turn. A
   // repeat may wait for the bank (one host poll) and for the byte on the line to end, so that
-  // the report a packet makes due finds the bank free (firmware/README.md, hid.md 6.5).
+  // the report a packet makes due finds the bank free (docs/bridge.md §5).
   const auto expected_count = static_cast<std::ptrdiff_t>(kWindow / period);
   EXPECT_NEAR(static_cast<double>(axis_reports.size()), static_cast<double>(expected_count),
               expected_count * 0.1);

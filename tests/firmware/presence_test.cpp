@@ -20,7 +20,7 @@ constexpr Cycles kInitialisedAfterBanner = milliseconds(3000);
 constexpr Cycles kQuietStretch = milliseconds(10000);
 
 // What the bridge sends only when it probes a device or starts its init from the top: a reset
-// or a probe (serial-protocols.md 8.4), a Magellan rezero (2.7), the SpaceOrb's init query (3.6).
+// or a probe (docs/protocols.md §8.4), a Magellan rezero (2.7), the SpaceOrb's init query (3.6).
 std::vector<std::string> restart_commands(Family family) {
   switch (family) {
     case Family::spaceball:
@@ -57,7 +57,7 @@ TEST_P(PresenceTest, DetectsAndInitialisesTheDeviceAtPowerUp) {
   ASSERT_NO_FATAL_FAILURE(start());
   EXPECT_NEAR(bridge_.serial().baud(), 9600, 96) << "9600 baud within the UART's 1 % (UBRR 103)";
   EXPECT_EQ(bridge_.serial().two_stop_bits(), family() == Family::magellan)
-      << "Magellan 8N2, the others 8N1 (serial-protocols.md 1.1, 2.1, 3.1)";
+      << "Magellan 8N2, the others 8N1 (docs/protocols.md §1.1, §2.1, §3.1)";
 }
 
 TEST_P(PresenceTest, ButtonOnlyTrafficKeepsTheDeviceCountedPresent) {
@@ -100,7 +100,7 @@ TEST_P(PresenceTest, ADeviceAtRestIsNeverResetOrSilenced) {
 
 INSTANTIATE_TEST_SUITE_P(EveryModel, PresenceTest, testing::ValuesIn(kAllModels), model_test_name);
 
-// Devices that announce themselves when they power up (serial-protocols.md 1.5, 3.3).
+// Devices that announce themselves when they power up (docs/protocols.md §1.5, §3.3).
 using LateDeviceTest = PresenceTest;
 
 TEST_P(LateDeviceTest, IsInitialisedWithinThreeSecondsOfItsBanner) {
@@ -152,7 +152,7 @@ INSTANTIATE_TEST_SUITE_P(MagellanModels, LateMagellanTest,
                          testing::Values("magellan", "magellan-turbo", "spaceball5000"),
                          model_test_name);
 
-// serial-protocols.md 1.6 ([ARP]): a 4000 that reset by itself streams again only after `M`,
+// docs/protocols.md §1.6 ([ARP]): a 4000 that reset by itself streams again only after `M`,
 // so the bridge sends it again after 5 s without motion data.
 using ModeRefreshTest = PresenceTest;
 

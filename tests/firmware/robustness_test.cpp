@@ -126,7 +126,7 @@ TEST_P(SerialFaultTest, LineNoiseIsNotAValidPacketAndHarmsNothing) {
     bridge_.serial().send_noise(std::string(noise, sizeof noise));
     expect_usb_answers_throughout(bridge_, milliseconds(300));
   }
-  // XOFF held the bridge's output for at most 2 s (firmware/README.md): wait it out.
+  // XOFF held the bridge's output for at most 2 s (docs/bridge.md §7.1): wait it out.
   bridge_.run_for(milliseconds(2000));
   EXPECT_TRUE(bridge_.take_reports().empty()) << "noise produced reports";
   expect_session_reported_correctly();

@@ -1,6 +1,6 @@
 // The settings record (protocol/bridge_settings.h) through feature report 0x42: defaults, EEPROM
 // persistence across a reset, rejection of bad records, the personality switch with its new USB
-// identity, and the power-up chord that restores the defaults (firmware/README.md "Settings").
+// identity, and the power-up chord that restores the defaults (docs/bridge.md §6, §9).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -13,11 +13,11 @@
 namespace ballmouse::sim {
 namespace {
 
-// firmware/README.md: a new record reaches EEPROM within about 70 ms; a new identity attaches
+// docs/bridge.md §6: a new record reaches EEPROM within about 70 ms; a new identity attaches
 // again after 20 ms plus 250 ms detached.
 constexpr Cycles kEepromWritten = milliseconds(200);
 constexpr Cycles kReenumeratedWithin = milliseconds(1000);
-// firmware/README.md: the record lives at EEPROM address 0.
+// docs/bridge.md §6: the record lives at EEPROM address 0.
 constexpr std::size_t kRecordAddress = 0;
 
 std::vector<std::uint8_t> record_of(const BridgeSettings& settings) {
@@ -119,7 +119,7 @@ TEST_F(SettingsTest, ABadRecordStallsAndChangesNothing) {
   EXPECT_EQ(record_of(*settings), record_of(default_bridge_settings()));
 }
 
-// hid.md 6.2: the 3Dconnexion vendor features of spacemouse-pro read as zeros.
+// docs/bridge.md §2: the 3Dconnexion vendor features of spacemouse-pro read as zeros.
 TEST_F(SettingsTest, VendorFeatureReportsReadAsZeros) {
   ASSERT_NO_FATAL_FAILURE(enumerate());
   int declared = 0;
@@ -137,7 +137,7 @@ TEST_F(SettingsTest, VendorFeatureReportsReadAsZeros) {
   EXPECT_GE(declared, 5);
 }
 
-// Issue 3: the power-up chord restores the defaults. firmware/README.md: two buttons held
+// Issue 3: the power-up chord restores the defaults. docs/bridge.md §9: two buttons held
 // from power-up until 2 s after the device has reported them.
 TEST_F(SettingsTest, TwoButtonsHeldAtPowerUpRestoreTheDefaults) {
   BridgeSettings stored = tuned_settings();

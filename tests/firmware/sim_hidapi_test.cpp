@@ -56,7 +56,7 @@ class SimHidapiTest : public testing::Test {
     hid_exit();
   }
 
-  // The entry with usage page 1 / usage 8 (hid.md 8.1), opened.
+  // The entry with usage page 1 / usage 8 (docs/hid-devices.md §6.1), opened.
   void open_bridge() {
     hid_device_info* entries = hid_enumerate(0, 0);
     ASSERT_NE(entries, nullptr);

@@ -32,7 +32,7 @@ class UsbControlTest : public BridgeWithDeviceTest {
   }
 };
 
-// hid.md 6.4 and firmware/README.md: the LED report lights a Magellan's LEDs and beeps a
+// docs/bridge.md §4.4: the LED report lights a Magellan's LEDs and beeps a
 // Spaceball; a SpaceOrb has neither.
 TEST_P(UsbControlTest, TheLedReportReachesTheDevice) {
   ASSERT_NO_FATAL_FAILURE(start());
@@ -128,7 +128,7 @@ TEST_P(UsbControlTest, ABusResetInTheMiddleOfAControlTransferIsSurvived) {
   EXPECT_EQ(split_reports(bridge_.take_reports(), Personality::spacemouse_pro).buttons.size(), 1u);
 }
 
-// firmware/README.md: after SET_CONFIGURATION the host gets the current state again.
+// docs/bridge.md §5: after SET_CONFIGURATION the host gets the current state again.
 TEST_P(UsbControlTest, ABusResetWithAReportInTheBankLosesNoState) {
   ASSERT_NO_FATAL_FAILURE(start());
   bridge_.usb().stop_polling();

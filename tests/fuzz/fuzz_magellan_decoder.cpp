@@ -1,5 +1,5 @@
 // libFuzzer target: any byte stream into the Magellan decoder, then finish(). Traps when an
-// invariant of serial-protocols.md 5, 8.1, 8.2 or 8.3 breaks: more events than one packet can
+// invariant of docs/protocols.md §5, §8.1, §8.2 or §8.3 breaks: more events than one packet can
 // give, text outside the decoder or longer than a packet, errors not counted, axes that are not
 // the default mapping of raw, a signature without the event of its packet, a device event of
 // another family or with an unterminated firmware string.

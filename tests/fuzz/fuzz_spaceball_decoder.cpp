@@ -1,4 +1,4 @@
-// Any byte string through the Spaceball decoder, checking what serial-protocols.md 8.1 and 8.2
+// Any byte string through the Spaceball decoder, checking what docs/protocols.md §8.1 and §8.2
 // promise whatever the input: bounded events per byte, text inside the decoder's packet buffer,
 // one counted error per malformed packet, and a device that stays a Spaceball.
 #include <stddef.h>

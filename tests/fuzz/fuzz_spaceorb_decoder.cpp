@@ -1,5 +1,5 @@
 // libFuzzer target: any byte stream into the SpaceOrb decoder, then finish(). Traps when an
-// invariant of serial-protocols.md 8.1/8.2 breaks: too many events for one byte, a malformed
+// invariant of docs/protocols.md §8.1 and §8.2 breaks: too many events for one byte, a malformed
 // packet that yields more than its error event, events out of order, text outside the decoder's
 // buffer or over 64 bytes, errors not counted, values outside the 10-bit range.
 #include <stddef.h>

@@ -1,5 +1,6 @@
-// `ballmouse hid-decode` end to end (hid.md 8.5): descriptor and reports written to files, the
-// built tool run on them, JSON lines on stdout, the layout on stderr, and the exit status.
+// `ballmouse hid-decode` end to end (docs/hid-devices.md §6.5): descriptor and reports written to
+// files, the built tool run on them, JSON lines on stdout, the layout on stderr, and the exit
+// status.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>

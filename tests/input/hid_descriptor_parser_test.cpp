@@ -1,5 +1,5 @@
-// The report descriptor parser (hid.md 8.3): item state, bit offsets per (report type, report
-// ID), usages, signedness, and every malformed case, each with what and where.
+// The report descriptor parser (docs/hid-devices.md §6.3): item state, bit offsets per (report
+// type, report ID), usages, signedness, and every malformed case, each with what and where.
 #include "host/input/hid_descriptor_parser.h"
 
 #include <gtest/gtest.h>
@@ -42,7 +42,7 @@ TEST(HidDescriptorParser, SpaceNavigatorReportsHaveTheDocumentedLengths) {
   EXPECT_TRUE(descriptor.uses_report_ids);
   ASSERT_EQ(descriptor.applications.size(), 1u);
   EXPECT_EQ(descriptor.applications[0], hid_usage(0x01, 0x08));
-  // hid.md 2.2 and 2.4: 6, 6 and 2 payload bytes in, 1 out; features as in 2.5.
+  // docs/hid-devices.md §2.2 and §2.4: 6, 6 and 2 payload bytes in, 1 out; features as in 2.5.
   EXPECT_EQ(report(descriptor, HidReportType::input, 1).payload_bytes(), 6u);
   EXPECT_EQ(report(descriptor, HidReportType::input, 2).payload_bytes(), 6u);
   EXPECT_EQ(report(descriptor, HidReportType::input, 3).payload_bytes(), 2u);
@@ -205,7 +205,7 @@ TEST(HidDescriptorParser, TheBridgeDescriptorsParse) {
   }
 }
 
-// hid.md 8.3, one case each: the error says what, and at which byte.
+// docs/hid-devices.md §6.3, one case each: the error says what, and at which byte.
 
 void expect_error(const Bytes& bytes, std::size_t offset, const std::string& what) {
   const HidParseError error = parse_error(bytes);

@@ -1,4 +1,5 @@
-// Reading a hidraw node's descriptor from sysfs (hid.md 8.2), against a sysfs tree made here.
+// Reading a hidraw node's descriptor from sysfs (docs/hid-devices.md §6.2), against a sysfs tree
+// made here.
 #include "host/input/hid_descriptor_reader.h"
 
 #include <gtest/gtest.h>

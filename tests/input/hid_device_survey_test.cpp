@@ -1,5 +1,5 @@
-// What `ballmouse devices` lists for HID (hid.md 8.1, 8.2, 11): each 6-DOF device once, its
-// layout and where it came from, and whether this user may open it.
+// What `ballmouse devices` lists for HID (docs/hid-devices.md §6.1, §6.2, §9): each 6-DOF device
+// once, its layout and where it came from, and whether this user may open it.
 #include "host/input/hid_device_survey.h"
 
 #include <gtest/gtest.h>

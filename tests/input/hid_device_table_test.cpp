@@ -1,5 +1,5 @@
-// The VID:PID table (hid.md 3): the frame rule of 2.8 for exactly the listed devices, the
-// allow-list and ignore list of 8.1, and the fallback layouts of 8.2.
+// The VID:PID table (docs/hid-devices.md §3): the frame rule of §2.8 for exactly the listed
+// devices, the allow-list and ignore list of §6.1, and the fallback layouts of §6.2.
 #include "host/input/hid_device_table.h"
 
 #include <gtest/gtest.h>
@@ -110,7 +110,7 @@ TEST(HidDeviceTable, FallbackLayoutsOfKnownDevices) {
 TEST(HidDeviceTable, UnknownDevicesAndUnknownLayoutsAreGuessed) {
   const HidLayout unknown = fallback_layout(0x1234, 0x5678, false);
   EXPECT_EQ(unknown.origin, HidLayoutOrigin::guess);
-  EXPECT_EQ(bitmap_usages(unknown), 0xFFFFu);  // a 2-byte button report (hid.md 8.2)
+  EXPECT_EQ(bitmap_usages(unknown), 0xFFFFu);  // a 2-byte button report (docs/hid-devices.md §6.2)
   const HidLayout pro_wireless = fallback_layout(0x256F, 0xC631, false);
   EXPECT_EQ(pro_wireless.origin, HidLayoutOrigin::guess);
   EXPECT_EQ(bitmap_usages(pro_wireless), 0x07C0F137u);

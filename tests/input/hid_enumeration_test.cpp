@@ -1,5 +1,6 @@
-// Picking 6-DOF devices out of hid_enumerate()'s list (hid.md 8.1): usage (1, 8), hidapi 0.13's
-// repeated paths, the allow-list when usages are missing, the ignore list, the bridge.
+// Picking 6-DOF devices out of hid_enumerate()'s list (docs/hid-devices.md §6.1): usage (1, 8),
+// hidapi 0.13's repeated paths, the allow-list when usages are missing, the ignore list, the
+// bridge.
 #include "host/input/hid_enumeration.h"
 
 #include <gtest/gtest.h>

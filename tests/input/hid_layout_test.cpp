@@ -1,5 +1,5 @@
-// Layouts found in the descriptors of real devices (hid.md 2.2-2.4) and of the bridge (6.2):
-// where the six axes are, which fields are buttons, and which are not.
+// Layouts found in the descriptors of real devices (docs/hid-devices.md §2.2 to §2.4) and of the
+// bridge (docs/bridge.md §2): where the six axes are, which fields are buttons, and which are not.
 #include "host/input/hid_layout.h"
 
 #include <gtest/gtest.h>
@@ -71,7 +71,8 @@ TEST(HidLayout, SpaceNavigatorIsSplitWithTwoButtonsAndRelativeAxes) {
 TEST(HidLayout, SpaceMouseProDeclaresItsFifteenKeysAndNoVendorBits) {
   const HidLayout layout = layout_of(test::space_mouse_pro_descriptor());
   expect_split_axes(layout);
-  // hid.md 2.4: the populated bits of report 3 form 0x07C0F137; report 0x16 is vendor data.
+  // docs/hid-devices.md §2.4: the populated bits of report 3 form 0x07C0F137; report 0x16 is vendor
+  // data.
   EXPECT_EQ(bitmap_usages(layout), 0x07C0F137u);
   for (const HidField& field : layout.button_fields)
     EXPECT_EQ(field.report_id, 3);
@@ -92,7 +93,7 @@ TEST(HidLayout, EnterpriseHasABitmapAndTheButtonPageKeyArray) {
   EXPECT_EQ(bitmap_usages(layout), 0x7FFFFFFFu);
   bool key_array = false;
   for (const HidField& field : layout.button_fields) {
-    EXPECT_NE(field.report_id, 0x1D) << "0x1D is on the vendor page (hid.md 8.3)";
+    EXPECT_NE(field.report_id, 0x1D) << "0x1D is on the vendor page (docs/hid-devices.md §6.3)";
     if (field.report_id == 0x1C) {
       key_array = true;
       EXPECT_FALSE(field.is_variable());

@@ -1,5 +1,6 @@
-// Report decoding (hid.md 8.4): split halves, the canonical frame per VID:PID (2.8), the button
-// union with padding, vendor data and key arrays, and the reports that must change nothing.
+// Report decoding (docs/hid-devices.md §6.4): split halves, the canonical frame per VID:PID (2.8),
+// the button union with padding, vendor data and key arrays, and the reports that must change
+// nothing.
 #include "host/input/hid_report_decoder.h"
 
 #include <gtest/gtest.h>
@@ -27,7 +28,7 @@ HidReportDecoder decoder_for(const Bytes& descriptor, std::uint16_t vendor_id,
   return HidReportDecoder(layout_of(descriptor), hid_frame_map(vendor_id, product_id));
 }
 
-// Report `id` with int16 values, little-endian (hid.md conventions).
+// Report `id` with int16 values, little-endian (docs/hid-devices.md conventions).
 Bytes axis_report(std::uint8_t id, std::initializer_list<std::int16_t> values) {
   Bytes report{id};
   for (const std::int16_t value : values) {
@@ -51,11 +52,12 @@ TEST(HidReportDecoder, SplitLayoutWaitsForBothHalvesThenReportsEveryAxisReport) 
   EXPECT_FALSE(decoder.decode(axis_report(1, {100, 200, 300})).motion);
   EXPECT_FALSE(decoder.decode(axis_report(1, {101, 201, 301})).motion);
   ASSERT_TRUE(decoder.decode(axis_report(2, {10, 20, 30})).motion);
-  // hid.md 2.8: tx = X, ty = -Z, tz = -Y, rx = Rx, ry = -Rz, rz = -Ry.
+  // docs/hid-devices.md §2.8: tx = X, ty = -Z, tz = -Y, rx = Rx, ry = -Rz, rz = -Ry.
   EXPECT_EQ(decoder.axes(), (Axes{101, -301, -201, 10, -30, -20}));
   ASSERT_TRUE(decoder.decode(axis_report(1, {0, 0, 0})).motion);
   EXPECT_EQ(decoder.axes(), (Axes{0, 0, 0, 10, -30, -20}));
-  // The three zero rounds at the end of a movement: every report is an event (hid.md 8.5).
+  // The three zero rounds at the end of a movement: every report is an event
+  // (docs/hid-devices.md §6.5).
   ASSERT_TRUE(decoder.decode(axis_report(2, {0, 0, 0})).motion);
   EXPECT_TRUE(decoder.decode(axis_report(1, {0, 0, 0})).motion);
   EXPECT_TRUE(decoder.decode(axis_report(2, {0, 0, 0})).motion);
@@ -177,7 +179,7 @@ TEST(HidReportDecoder, AGuessedLayoutStaysSplitWhenReport2Arrives) {
   // Once split, a long report 1 is a padded read, not a combined one.
   ASSERT_TRUE(decoder.decode(axis_report(1, {7, 8, 9, 10, 11, 12})).motion);
   EXPECT_EQ(decoder.axes(), (Axes{7, 8, 9, 4, 5, 6}));
-  // A 2-byte button report (hid.md 8.2).
+  // A 2-byte button report (docs/hid-devices.md §6.2).
   ASSERT_TRUE(decoder.decode(Bytes{0x03, 0x00, 0x80}).buttons);
   EXPECT_EQ(decoder.buttons().low_mask(), 1u << 15);
 }

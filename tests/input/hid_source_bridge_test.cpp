@@ -1,10 +1,10 @@
 // The HID source against the real bridge firmware running in simavr, through the test-only
 // hidapi (tests/firmware/sim_hidapi): what an emulated controller sends on the serial line must
 // come out of the source as the protocol decoder's motion and buttons for those same bytes,
-// mapped through the bridge's documented axis scale and button table (bridge_mapping.h; hid.md
-// 6.4, 7) and back to the canonical frame by the host's rule (hid.md 2.8). Motion may differ by
-// one count: the bridge's keep-alive (hid.md 6.5). Unplugging, replugging and the settings
-// report are checked the same way.
+// mapped through the bridge's documented axis scale and button table (bridge_mapping.h;
+// docs/bridge.md §4, §4.1) and back to the canonical frame by the host's rule
+// (docs/hid-devices.md §2.8). Motion may differ by one count: the bridge's keep-alive
+// (docs/bridge.md §5). Unplugging, replugging and the settings report are checked the same way.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -54,7 +54,7 @@ sim::Cycles simulated_now() {
   return now;
 }
 
-// Wire values at fractions of each family's native end (serial-protocols.md 1.9, 2.3, 3.4).
+// Wire values at fractions of each family's native end (docs/protocols.md §1.9, §2.3, §3.4).
 std::array<std::int16_t, kAxisCount> raw_motion(Family family, std::array<double, kAxisCount> f) {
   std::array<std::int16_t, kAxisCount> raw{};
   for (int axis = 0; axis < kAxisCount; ++axis) {

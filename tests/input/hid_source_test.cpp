@@ -1,7 +1,7 @@
 // The HID source through the backend seam (host-notes.md 7.2): connecting with the layout from
 // the descriptor or the table, decoding, unplug and replug without a restart, re-enumeration on
 // the hot-plug signal and on the timer, nodes that appear late, permission problems, the decay
-// to zero when reports stop (hid.md 5, 8, 10, 11).
+// to zero when reports stop (docs/hid-devices.md §5, §6, §8, §9).
 #include "host/input/hid_source.h"
 
 #include <gtest/gtest.h>
@@ -255,7 +255,7 @@ TEST_F(HidSourceTest, EnterpriseKeysAbove32ReachTheEvent) {
   auto device = system_->plug(test::hid_entry("/dev/hidraw9", 0x256F, 0xC633),
                               test::space_mouse_enterprise_descriptor());
   device->queue(Bytes{0x03, 0x01, 0x00, 0x00, 0x00});
-  // Report 0x1C: key numbers 40 and 175 (hid.md 2.4), 0 = none.
+  // Report 0x1C: key numbers 40 and 175 (docs/hid-devices.md §2.4), 0 = none.
   device->queue(Bytes{0x1C, 40, 0, 175, 0, 0, 0, 0, 0, 0, 0, 0, 0});
   device->queue(Bytes{0x1C, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0});
   make_source();
@@ -273,7 +273,7 @@ TEST_F(HidSourceTest, EnterpriseKeysAbove32ReachTheEvent) {
 TEST_F(HidSourceTest, ABridgeWithoutADescriptorUsesItsOwn) {
   auto device = system_->plug(test::hid_entry("/dev/hidraw7", 0x256F, 0xC631, "ballmouse-0042"),
                               std::nullopt);
-  // Serial button 1 of the spacemouse-pro personality is Button usage 13 (hid.md 6.4).
+  // Serial button 1 of the spacemouse-pro personality is Button usage 13 (docs/bridge.md §4.3).
   device->queue(Bytes{0x03, 0x00, 0x10, 0x00, 0x00, 0x00, 0x00});
   make_source();
   const std::vector<InputEvent> events = collect(until(Kind::buttons));

@@ -1,6 +1,6 @@
 // Report descriptors for the HID tests: a small item writer (HID 1.11, 6.2.2) and the
-// descriptors of real devices, written from the facts of hid.md 2.1-2.5 (no dump of a real
-// device is copied), plus the bridge's own from protocol/hid_descriptor.h.
+// descriptors of real devices, written from the facts of docs/hid-devices.md §2.1 to §2.5 (no dump
+// of a real device is copied), plus the bridge's own from protocol/hid_descriptor.h.
 #pragma once
 
 #include <cstddef>
@@ -16,7 +16,7 @@ namespace ballmouse::input::test {
 
 using Bytes = std::vector<std::uint8_t>;
 
-// Usage pages and usages of hid.md 1.
+// Usage pages and usages of docs/hid-devices.md §1.
 constexpr std::uint32_t kGenericDesktop = 0x01;
 constexpr std::uint32_t kGenericDeviceControls = 0x06;
 constexpr std::uint32_t kLeds = 0x08;
@@ -98,8 +98,8 @@ class DescriptorWriter {
   Bytes bytes_;
 };
 
-// Six (or three) axes of hid.md 2.1: 16 bits, logical -350..350, physical -1400..1400 with unit
-// exponent -4 and unit centimetre.
+// Six (or three) axes of docs/hid-devices.md §2.1: 16 bits, logical -350..350, physical -1400..1400
+// with unit exponent -4 and unit centimetre.
 inline void write_axes(DescriptorWriter& writer, std::uint32_t report_id, std::uint32_t first_usage,
                        std::uint32_t count, std::uint32_t flags) {
   writer.collection(kPhysical)
@@ -141,7 +141,7 @@ inline void write_led_report(DescriptorWriter& writer, std::uint32_t leds) {
       .end_collection();
 }
 
-// The vendor block of hid.md 2.5: one Logical collection per feature, 8-bit fields.
+// The vendor block of docs/hid-devices.md §2.5: one Logical collection per feature, 8-bit fields.
 inline void write_vendor_features(
     DescriptorWriter& writer,
     std::initializer_list<std::pair<std::uint32_t, std::uint32_t>> features) {
@@ -163,8 +163,8 @@ inline void open_multi_axis_controller(DescriptorWriter& writer) {
   writer.usage_page(kGenericDesktop).usage(kMultiAxis).collection(kApplication);
 }
 
-// SpaceNavigator (046D:C626, hid.md 2.4): split, Relative axes, report 3 with 2 buttons and 14
-// padding bits, LED report 4, vendor block.
+// SpaceNavigator (046D:C626, docs/hid-devices.md §2.4): split, Relative axes, report 3 with 2
+// buttons and 14 padding bits, LED report 4, vendor block.
 inline Bytes space_navigator_descriptor() {
   DescriptorWriter writer;
   open_multi_axis_controller(writer);
@@ -186,9 +186,9 @@ inline Bytes space_navigator_descriptor() {
   return writer.bytes();
 }
 
-// SpaceMouse Pro (046D:C62B, hid.md 2.4): split, Relative axes, report 3 of 48 bits declaring
-// only the populated keys, vendor features 0x14 and 0x15, and vendor input report 0x16 with 31
-// one-bit fields on page 0xFF00 plus a padding bit.
+// SpaceMouse Pro (046D:C62B, docs/hid-devices.md §2.4): split, Relative axes, report 3 of 48 bits
+// declaring only the populated keys, vendor features 0x14 and 0x15, and vendor input report 0x16
+// with 31 one-bit fields on page 0xFF00 plus a padding bit.
 inline Bytes space_mouse_pro_descriptor() {
   DescriptorWriter writer;
   open_multi_axis_controller(writer);
@@ -239,9 +239,9 @@ inline Bytes space_mouse_pro_descriptor() {
   return writer.bytes();
 }
 
-// SpaceMouse Wireless, cabled (256F:C62E, hid.md 2.4): combined Absolute axes in report 1,
-// report 3 with 2 buttons, LED report 4, report 0x17 with the battery strength (8 bits, 0..100)
-// and one vendor bit (usage 0x27), vendor features.
+// SpaceMouse Wireless, cabled (256F:C62E, docs/hid-devices.md §2.4): combined Absolute axes in
+// report 1, report 3 with 2 buttons, LED report 4, report 0x17 with the battery strength (8 bits,
+// 0..100) and one vendor bit (usage 0x27), vendor features.
 inline Bytes space_mouse_wireless_descriptor() {
   DescriptorWriter writer;
   open_multi_axis_controller(writer);
@@ -287,9 +287,9 @@ inline Bytes space_mouse_wireless_descriptor() {
   return writer.bytes();
 }
 
-// SpaceMouse Enterprise (256F:C633, hid.md 2.4): combined Absolute axes, report 3 with usages
-// 1..31 and a padding bit, report 0x1C an Array of six 16-bit key numbers on the Button page
-// (usages 0..255, logical 0..255), report 0x1D the same on the vendor page, two LED bits.
+// SpaceMouse Enterprise (256F:C633, docs/hid-devices.md §2.4): combined Absolute axes, report 3
+// with usages 1..31 and a padding bit, report 0x1C an Array of six 16-bit key numbers on the Button
+// page (usages 0..255, logical 0..255), report 0x1D the same on the vendor page, two LED bits.
 inline Bytes space_mouse_enterprise_descriptor() {
   DescriptorWriter writer;
   open_multi_axis_controller(writer);

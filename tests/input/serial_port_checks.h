@@ -34,7 +34,7 @@ struct ExpectedLine {
   bool rts_cts;
 };
 
-// serial-protocols.md 1.1, 2.1, 3.1; the SpaceOrb's last, so the port is left without flow
+// docs/protocols.md §1.1, §2.1, §3.1; the SpaceOrb's last, so the port is left without flow
 // control.
 inline void expect_family_lines(SerialPort& port) {
   for (const ExpectedLine& expected :

@@ -158,7 +158,7 @@ TEST(SerialSession, SpaceballThatResetsItselfIsInitialisedAgainWithoutAReset) {
   ASSERT_EQ(errors.size(), 1u);
   EXPECT_EQ(errors[0]->message,
             "Spaceball 4000FLX on /dev/ttyTEST reset itself; initialising it again");
-  EXPECT_EQ(count(bench.sent, "@"), 1u) << "only the probe resets (serial-protocols.md 1.6)";
+  EXPECT_EQ(count(bench.sent, "@"), 1u) << "only the probe resets (docs/protocols.md §1.6)";
   EXPECT_EQ(motion_states(bench.events), (std::vector<Axes>{{500, 0, 0, 0, 0, 0}, {}}));
 }
 
@@ -260,7 +260,7 @@ TEST(SerialSession, MalformedPacketIsOneErrorNamingThePortAndDecodingGoesOn) {
   bench.run_until(5 * kSecond);
   ASSERT_TRUE(bench.session.connected());
   bench.events.clear();
-  // serial-protocols.md 8.2: `^x` is a bad escape; the D packet after the CR decodes normally.
+  // docs/protocols.md §8.2: `^x` is a bad escape; the D packet after the CR decodes normally.
   const std::string garbled = "K@^x\r";
   const std::string motion = {'D',  0x00, 0x10, 0x00,   0x64,   '\xff', '\x38', 0x01,
                               0x2c, 0x00, 0x28, '\xff', '\xce', 0x00,   0x3c,   '\r'};

@@ -1,4 +1,4 @@
-// serial-protocols.md 8.3: the family is decided by the first signature packet; nothing comes out
+// docs/protocols.md §8.3: the family is decided by the first signature packet; nothing comes out
 // before the decision, and afterwards only the winner decodes.
 #include "protocol/auto_decoder.h"
 

@@ -1,6 +1,6 @@
-// What the bridge sends for decoded events (hid.md 6.4, 7): per-family scales at the ends of the
-// native ranges, the canonical-to-HID frame, the settings' dead zone, sensitivity, dominant axis
-// and sign/swap, and the button maps of both personalities with the 3003 rule.
+// What the bridge sends for decoded events (docs/bridge.md §4, §4.1): per-family scales at the ends
+// of the native ranges, the canonical-to-HID frame, the settings' dead zone, sensitivity, dominant
+// axis and sign/swap, and the button maps of both personalities with the 3003 rule.
 #include "protocol/bridge_mapping.h"
 
 #include <gtest/gtest.h>
@@ -28,7 +28,7 @@ Axes map(const BridgeSettings& settings, Family family, const Axes& canonical) {
 }
 
 // The HID X value for canonical tx alone, and the HID Rx value for canonical rx alone: both are
-// unchanged by the frame (hid.md 7).
+// unchanged by the frame (docs/bridge.md §4.1).
 int16_t hid_x_for_tx(Family family, int16_t tx) {
   return map(plain_settings(), family, Axes{tx, 0, 0, 0, 0, 0})[kHidX];
 }
@@ -84,7 +84,7 @@ TEST(BridgeMapping, ValuesPastTheNativeRangeSaturate) {
 }
 
 TEST(BridgeMapping, EveryCanonicalAxisLandsOnItsHidAxisWithItsSign) {
-  // hid.md 7: X = tx, Y = -tz, Z = -ty, Rx = rx, Ry = -rz, Rz = -ry.
+  // docs/bridge.md §4.1: X = tx, Y = -tz, Z = -ty, Rx = rx, Ry = -rz, Rz = -ry.
   const BridgeSettings settings = plain_settings();
   EXPECT_EQ(map(settings, Family::spaceball, {8000, 0, 0, 0, 0, 0}), (Axes{350, 0, 0, 0, 0, 0}));
   EXPECT_EQ(map(settings, Family::spaceball, {0, 8000, 0, 0, 0, 0}), (Axes{0, 0, -350, 0, 0, 0}));
@@ -158,7 +158,7 @@ TEST(BridgeMapping, DominantAxisKeepsOnlyTheLargest) {
             (Axes{88, 0, 263, 0, -175, 0}));
 }
 
-// hid.md 6.4: serial button k to the k-th of these SpaceMouse Pro usages.
+// docs/bridge.md §4.3: serial button k to the k-th of these SpaceMouse Pro usages.
 constexpr int kProUsages[15] = {13, 14, 15, 16, 23, 26, 24, 25, 1, 2, 3, 5, 6, 9, 27};
 
 TEST(BridgeMapping, SpaceMouseProMapsEverySerialButtonToItsDocumentedUsage) {
@@ -169,7 +169,7 @@ TEST(BridgeMapping, SpaceMouseProMapsEverySerialButtonToItsDocumentedUsage) {
         << "serial button " << k;
   }
   EXPECT_EQ(map_buttons(Personality::spacemouse_pro, Model::sb4000flx, 0x8000), 0u);
-  // All fifteen: exactly the Pro's populated keys (hid.md 2.4).
+  // All fifteen: exactly the Pro's populated keys (docs/hid-devices.md §2.4).
   EXPECT_EQ(map_buttons(Personality::spacemouse_pro, Model::magellan, 0x7FFF), 0x07C0F137u);
 }
 

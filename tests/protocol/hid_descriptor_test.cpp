@@ -1,4 +1,4 @@
-// The bridge's report descriptors (hid.md 6.2), read back by a small item walker written for
+// The bridge's report descriptors (docs/bridge.md §2), read back by a small item walker written for
 // this test alone (HID 1.11 6.2.2), so that the structure is checked by code that shares nothing
 // with the macros that wrote it.
 #include "protocol/hid_descriptor.h"
@@ -230,7 +230,7 @@ constexpr uint32_t usage(uint32_t page, uint32_t id) {
 constexpr uint32_t kGenericDesktop = 0x01;
 constexpr uint32_t kButton = 0x09;
 
-// The SpaceMouse Pro feature reports of hid.md 2.5 and their payload lengths.
+// The SpaceMouse Pro feature reports of docs/hid-devices.md §2.5 and their payload lengths.
 const std::map<uint32_t, uint32_t> kProVendorFeatureBytes = {
     {0x05, 1}, {0x06, 1}, {0x07, 1}, {0x08, 7}, {0x09, 7},
     {0x0A, 7}, {0x0B, 1}, {0x13, 1}, {0x14, 4}, {0x15, 1}};
@@ -380,7 +380,8 @@ TEST(HidDescriptor, SpaceMouseProButtonsAreExactlyThePopulatedKeys) {
   ASSERT_EQ(w.error, "");
   const std::vector<uint32_t> per_bit = button_usage_per_bit(w);
   ASSERT_EQ(per_bit.size(), 48u);
-  // hid.md 2.4: bits 0-2, 4-5, 8, 12-15, 22-26 hold usage bit + 1; the rest is padding.
+  // docs/hid-devices.md §2.4: bits 0-2, 4-5, 8, 12-15, 22-26 hold usage bit + 1; the rest is
+  // padding.
   const std::set<int> populated = {0, 1, 2, 4, 5, 8, 12, 13, 14, 15, 22, 23, 24, 25, 26};
   for (int bit = 0; bit < 48; ++bit) {
     const uint32_t expected = populated.count(bit) ? usage(kButton, bit + 1) : 0;
@@ -408,7 +409,7 @@ TEST(HidDescriptor, GenericButtonsAreUsagesOneToSixteenWithoutPhysicalUnits) {
     EXPECT_EQ(field->globals.unit_exponent, 0);
     EXPECT_EQ(field->globals.unit, 0u);
   }
-  // Usages 17 and up would be mouse buttons on Linux (hid.md 1.1).
+  // Usages 17 and up would be mouse buttons on Linux (docs/hid-devices.md §1.1).
   for (const Field& field : w.fields) {
     for (const uint32_t u : field.usages) {
       if (u >> 16 == kButton) {

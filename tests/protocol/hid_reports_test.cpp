@@ -1,5 +1,6 @@
-// Byte-exact checks of the bridge's HID reports (hid.md conventions and 6.2): report ID first,
-// signed 16-bit little-endian axes, bit n - 1 of report 3 = Button usage n.
+// Byte-exact checks of the bridge's HID reports (docs/hid-devices.md conventions,
+// docs/bridge.md §2): report ID first, signed 16-bit little-endian axes, bit n - 1 of report 3 =
+// Button usage n.
 #include "protocol/hid_reports.h"
 
 #include <gtest/gtest.h>
@@ -58,7 +59,7 @@ TEST(HidReports, AxisReportsDecodeIntoTheirOwnHalfOnly) {
 
 TEST(HidReports, AxisDecodeAcceptsAPaddedReadButNotAShortOneOrAnotherId) {
   int16_t axes[kAxisCount] = {};
-  // Windows pads reads to the longest input report (hid.md 8.4).
+  // Windows pads reads to the longest input report (docs/hid-devices.md §6.4).
   const uint8_t padded[] = {0x01, 0x05, 0x00, 0x06, 0x00, 0x07, 0x00, 0xAA, 0xBB};
   ASSERT_TRUE(decode_axis_report(padded, sizeof padded, axes));
   EXPECT_EQ(axes[kHidX], 5);
@@ -90,7 +91,7 @@ TEST(HidReports, AxisValuesRoundTrip) {
 
 TEST(HidReports, SpaceMouseProButtonReportIsFortyEightBits) {
   uint8_t report[kMaxInputReportLength];
-  // All fifteen Pro keys: the populated mask 0x07C0F137 of hid.md 2.4.
+  // All fifteen Pro keys: the populated mask 0x07C0F137 of docs/hid-devices.md §2.4.
   ASSERT_EQ(encode_button_report(Personality::spacemouse_pro, 0x07C0F137, report), 7u);
   EXPECT_EQ(first(report, 7), (Bytes{0x03, 0x37, 0xF1, 0xC0, 0x07, 0x00, 0x00}));
 
@@ -111,7 +112,7 @@ TEST(HidReports, GenericButtonReportIsSixteenBits) {
   uint8_t report[kMaxInputReportLength];
   ASSERT_EQ(encode_button_report(Personality::generic, 0x8001, report), 3u);
   EXPECT_EQ(first(report, 3), (Bytes{0x03, 0x01, 0x80}));
-  // Usage 17 and up would be BTN_LEFT on Linux (hid.md 1.1): never sent.
+  // Usage 17 and up would be BTN_LEFT on Linux (docs/hid-devices.md §1.1): never sent.
   ASSERT_EQ(encode_button_report(Personality::generic, 0x00010000, report), 3u);
   EXPECT_EQ(first(report, 3), (Bytes{0x03, 0x00, 0x00}));
 }

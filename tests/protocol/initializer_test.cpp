@@ -1,4 +1,4 @@
-// The init of serial-protocols.md 1.6 and 2.7 as the bridge and the host send it.
+// The init of docs/protocols.md §1.6 and §2.7 as the bridge and the host send it.
 #include "protocol/initializer.h"
 
 #include <gtest/gtest.h>
@@ -48,7 +48,7 @@ TEST_F(SpaceballInit, WaitsForTheSecondBannerLineThenIdentifiesAndInitialises400
   EXPECT_EQ(next(500), "hm\r");
   ball_sends("HvFirmware version 2.42 created on 24-Oct-1997\r", 520);
   EXPECT_EQ(init.model(), Model::sb4000flx);
-  // serial-protocols.md 1.6, recommended 4000 init after the reset step.
+  // docs/protocols.md §1.6, recommended 4000 init after the reset step.
   EXPECT_EQ(commands(520, 1000), "\"\rYS\rM\rk\r");
   EXPECT_TRUE(init.initialised());
 }

@@ -1,4 +1,4 @@
-// Magellan host commands, byte for byte against serial-protocols.md 2.3, 2.7 and 8.4.
+// Magellan host commands, byte for byte against docs/protocols.md §2.3, §2.7 and §8.4.
 #include "protocol/magellan_commands.h"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// MagellanDecoder against hand-built byte strings from serial-protocols.md 2, 5, 6, 7 and 8.
+// MagellanDecoder against hand-built byte strings from docs/protocols.md §2, §5, §6, §7 and §8.
 #include "protocol/magellan_decoder.h"
 
 #include <gtest/gtest.h>

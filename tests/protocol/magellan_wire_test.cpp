@@ -1,5 +1,5 @@
 // Magellan wire coding and device packet encoders, byte for byte against
-// serial-protocols.md 2.2-2.5.
+// docs/protocols.md §2.2 to §2.5.
 #include "protocol/magellan_wire.h"
 
 #include <gtest/gtest.h>

@@ -18,7 +18,7 @@ void receive(Prober& prober, const std::string& bytes, uint32_t now_ms) {
     prober.on_byte(static_cast<uint8_t>(byte), now_ms);
 }
 
-// A SpaceOrb K packet (serial-protocols.md 3.3): header, period, buttons, reserved, check.
+// A SpaceOrb K packet (docs/protocols.md §3.3): header, period, buttons, reserved, check.
 std::string spaceorb_k_packet(uint8_t period, uint8_t buttons) {
   const uint8_t check = static_cast<uint8_t>(('K' ^ period ^ buttons) & 0x7F);
   return std::string{'K', static_cast<char>(0x80 | period), static_cast<char>(0x80 | buttons),

@@ -1,4 +1,4 @@
-// Every Spaceball command encoder, byte for byte against serial-protocols.md 1.5, 1.6 and 9.
+// Every Spaceball command encoder, byte for byte against docs/protocols.md §1.5, §1.6 and §9.
 #include "protocol/spaceball_commands.h"
 
 #include <gtest/gtest.h>

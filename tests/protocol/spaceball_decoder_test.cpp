@@ -1,4 +1,4 @@
-// The Spaceball decoder against hand-built byte strings whose meaning serial-protocols.md fixes:
+// The Spaceball decoder against hand-built byte strings whose meaning docs/protocols.md fixes:
 // packets of 1.4, coding of 1.2 and 1.3, buttons of 6, models of 7, events of 8.1, errors and
 // resynchronisation of 8.2, signature packets of 8.3.
 #include "protocol/spaceball_decoder.h"
@@ -93,7 +93,7 @@ TEST(SpaceballDecoder, LfAndNulInsideAPayloadAreData) {
 }
 
 TEST(SpaceballDecoder, DefaultMapKeepsTheSpaceballFrame) {
-  // serial-protocols.md 5: Spaceball wire order is the canonical order, signs unchanged.
+  // docs/protocols.md §5: Spaceball wire order is the canonical order, signs unchanged.
   const auto decoded = decode("D\x00\x00\x80\x00\x7f\xff\xff\xff\x00\x01\x12\x34\xed\xcc\r"s);
   ASSERT_EQ(decoded.size(), 1u);
   EXPECT_EQ(axes_of(decoded[0].event),

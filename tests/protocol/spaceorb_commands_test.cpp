@@ -1,4 +1,4 @@
-// The SpaceOrb host commands (serial-protocols.md 3.6, 9) and the device packet encoders the
+// The SpaceOrb host commands (docs/protocols.md §3.6, §9) and the device packet encoders the
 // emulator uses (3.2-3.4), byte for byte.
 #include "protocol/spaceorb_commands.h"
 

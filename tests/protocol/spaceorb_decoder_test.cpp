@@ -1,4 +1,4 @@
-// SpaceOrbDecoder against hand-built byte strings from serial-protocols.md 3, 5, 6, 7 and 8.
+// SpaceOrbDecoder against hand-built byte strings from docs/protocols.md §3, §5, §6, §7 and §8.
 // The D packets below were worked out by hand from the bit layout of 3.4: the values' bits laid
 // end to end, 7 per byte, XORed with "SpaceWare", bit 7 set, then the check byte of 3.2.
 #include "protocol/spaceorb_decoder.h"

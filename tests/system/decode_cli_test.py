@@ -23,13 +23,13 @@ def expect_events(name, data, expected, *options):
 
 
 def magellan_nibbles(value):
-    # serial-protocols.md 2.2 and 2.4: four nibble characters, high first, of value + 32768.
+    # docs/protocols.md §2.2 and §2.4: four nibble characters, high first, of value + 32768.
     table = "0AB3D56GH9:K<MN?"
     word = value + 32768
     return "".join(table[(word >> shift) & 0xF] for shift in (12, 8, 4, 0))
 
 
-# serial-protocols.md / host-notes.md 6.3: a D packet with period 0x0010.
+# docs/protocols.md / host-notes.md 6.3: a D packet with period 0x0010.
 spaceball_d = bytes.fromhex("44 0010 0064 ff38 012c 0028 ffce 003c 0d")
 motion = {"type": "motion", "axes": [100, -200, 300, 40, -50, 60],
           "raw": [100, -200, 300, 40, -50, 60], "period": 16}

@@ -27,7 +27,7 @@ BridgeIdentity expected_identity(const BridgeSettings& settings) {
   if (settings.personality == Personality::generic) {
     return {id, "ballmouse", "ballmouse bridge (test ID)"};
   }
-  // hid.md 6.1: macOS 3DxWare checks the manufacturer string.
+  // docs/bridge.md §1: macOS 3DxWare checks the manufacturer string.
   if (settings.pro_usb_id == ProUsbId::pro_wired_046d_c62b) {
     return {id, "3Dconnexion", "SpaceMouse Pro"};
   }
@@ -57,7 +57,7 @@ std::vector<std::string> identity_problems(const EnumeratedDevice& device,
          "VID:PID " + hex4(dev.vendor_id) + ":" + hex4(dev.product_id) + ", expected " +
              hex4(identity.usb_id.vendor) + ":" + hex4(identity.usb_id.product),
          problems);
-  // hid.md 6.3: USB 2.00, class defined per interface, one configuration.
+  // docs/bridge.md §3: USB 2.00, class defined per interface, one configuration.
   expect(dev.usb_version == 0x0200, "bcdUSB " + hex4(dev.usb_version) + ", expected 0200",
          problems);
   expect(dev.device_class == 0 && dev.device_subclass == 0 && dev.device_protocol == 0,
@@ -65,7 +65,7 @@ std::vector<std::string> identity_problems(const EnumeratedDevice& device,
   expect(dev.configuration_count == 1, "more than one configuration", problems);
   expect(dev.max_packet_size0 == 64,
          "bMaxPacketSize0 " + std::to_string(dev.max_packet_size0) +
-             ", firmware/README.md documents 64",
+             ", docs/bridge.md §3.1 documents 64",
          problems);
 
   expect(device.manufacturer == identity.manufacturer,
@@ -82,12 +82,12 @@ std::vector<std::string> identity_problems(const EnumeratedDevice& device,
 
   const ConfigurationDescriptor& config = *device.configuration;
   expect(config.interfaces.size() == 1, "not exactly one interface", problems);
-  // hid.md 6.3: bus-powered.
+  // docs/bridge.md §3: bus-powered.
   expect(!(config.attributes & 0x40), "the configuration claims to be self-powered", problems);
   expect(device.configuration_value == config.value, "not configured", problems);
   if (config.interfaces.empty()) return problems;
   const InterfaceDescriptor& interface = config.interfaces[0];
-  // hid.md 6.3: HID, no boot protocol.
+  // docs/bridge.md §3: HID, no boot protocol.
   expect(interface.interface_class == 3 && interface.interface_subclass == 0 &&
              interface.interface_protocol == 0,
          "interface class/subclass/protocol not 3/0/0", problems);
@@ -103,8 +103,8 @@ std::vector<std::string> identity_problems(const EnumeratedDevice& device,
              device.report_descriptor.size() == length,
          "the report descriptor differs from protocol/hid_descriptor.h", problems);
 
-  // hid.md 6.3: one interrupt IN endpoint at 1 ms, large enough for every input report; an OUT
-  // endpoint, if any, numbered at most 4 (checked at enumeration).
+  // docs/bridge.md §3: one interrupt IN endpoint at 1 ms, large enough for every input report; an
+  // OUT endpoint, if any, numbered at most 4 (checked at enumeration).
   int interrupt_in = 0;
   for (const EndpointDescriptor& endpoint : interface.endpoints) {
     if (!(endpoint.address & 0x80) || (endpoint.attributes & 0x03) != 0x03) continue;

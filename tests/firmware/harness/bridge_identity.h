@@ -1,6 +1,7 @@
-// What the bridge must look like to a USB host for given settings: the identity of hid.md 6.1
-// (VID:PID, strings) and the USB level of hid.md 6.3, with the values firmware/README.md
-// documents ("Descriptors"), and the report descriptor of protocol/hid_descriptor.h byte for byte.
+// What the bridge must look like to a USB host for given settings: the identity of
+// docs/bridge.md §1 (VID:PID, strings) and the USB level of docs/bridge.md §3, with the values
+// docs/bridge.md §3.1 documents, and the report descriptor of protocol/hid_descriptor.h byte for
+// byte.
 #pragma once
 
 #include <string>
@@ -20,7 +21,8 @@ struct BridgeIdentity {
 BridgeIdentity expected_identity(const BridgeSettings& settings);
 
 // The serial number of every identity: "ballmouse-" and 20 upper-case hex digits of the chip's
-// signature row (firmware/README.md), so hosts tell the bridge from a real SpaceMouse (hid.md 2.8).
+// signature row (docs/bridge.md §1), so hosts tell the bridge from a real SpaceMouse
+// (docs/hid-devices.md §2.8).
 bool is_bridge_serial_number(const std::string& serial_number);
 
 // Every way the enumerated device differs from the bridge with these settings; empty when it is

@@ -1,5 +1,5 @@
-// Checks of the input reports a host read against what the bridge must send (hid.md 6.5,
-// firmware/README.md "Input reports"), each returning a list of problems (empty: as required).
+// Checks of the input reports a host read against what the bridge must send (docs/bridge.md §5,
+// docs/bridge.md §5), each returning a list of problems (empty: as required).
 //
 // An axis value matches an expected one exactly when the expected value is 0 (an axis at rest is
 // never jiggled), and within 1 count otherwise (the keep-alive). A report is judged by the cycle
@@ -40,7 +40,7 @@ struct ReportStreams {
 ReportStreams split_reports(const std::vector<InputReport>& reports, Personality personality);
 
 // Longest time from a packet to the first report that shows its change: the changed report at
-// once, the other half after the host's next poll has emptied the bank (hid.md 6.5).
+// once, the other half after the host's next poll has emptied the bank (docs/bridge.md §5).
 constexpr Cycles kMaxReportDelay = milliseconds(3);
 
 // Every report 1 and 2 carries a state the device was in, and every change of state the device

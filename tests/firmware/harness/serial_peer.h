@@ -55,9 +55,9 @@ class SerialPeer {
   emulator::Device* device() { return device_.get(); }
   bool device_powered() const { return powered_; }
 
-  // The device's own supply. A SpaceOrb draws its power from DTR and RTS (serial-protocols.md
-  // 3.1): when the pin map gives both, it runs only while power_on() holds and the bridge
-  // asserts both lines.
+  // The device's own supply. A SpaceOrb draws its power from DTR and RTS
+  // (docs/protocols.md §3.1): when the pin map gives both, it runs only while power_on() holds and
+  // the bridge asserts both lines.
   void power_on();
   void power_off();
   // The device's RTS, the bridge's CTS: asserted from the start. A test drops it to model a

@@ -26,7 +26,7 @@ struct Range {
   double wire_limit;  // what the wire can carry at all
 };
 
-// serial-protocols.md 1.9 (the ranges Linux declares), 2.4, 3.4.
+// docs/protocols.md §1.9 (the ranges Linux declares), 2.4, 3.4.
 Range native_range(Family family) {
   switch (family) {
     case Family::spaceball:
@@ -46,7 +46,7 @@ Family family_of(std::string_view model) {
   return device ? device->family() : Family::unknown;
 }
 
-// serial-protocols.md 5: canonical to wire order, the inverse of the family's default map.
+// docs/protocols.md §5: canonical to wire order, the inverse of the family's default map.
 std::array<std::int16_t, kAxisCount> wire_values(Family family, const Canonical& fractions) {
   const Range range = native_range(family);
   const AxisMap& map = family == Family::magellan ? kMagellanAxisMap : kIdentityAxisMap;
@@ -75,7 +75,7 @@ emulator::ScriptStep button_step(Micros at, std::uint16_t buttons) {
   return step;
 }
 
-// serial-protocols.md 6: a plain button, a second one, and the model's special key.
+// docs/protocols.md §6: a plain button, a second one, and the model's special key.
 std::vector<std::uint16_t> session_buttons(std::string_view model) {
   if (model == "3003") return {1u << 9, 1u << 10, 1u << 11};          // Left, Right (sets pick), Z
   if (model == "2003") return {1u << 0, 1u << 7, 1u << 8};            // B1, pick, rezero

@@ -1,5 +1,5 @@
 // The scripted sessions the firmware-in-the-loop tests play on each emulated model: what a user
-// does with the cap and the buttons, in the device's own ranges (serial-protocols.md 1.9, 2.4,
+// does with the cap and the buttons, in the device's own ranges (docs/protocols.md §1.9, §2.4,
 // 3.4), so that every scaling path of protocol/bridge_mapping.h is exercised.
 #pragma once
 

@@ -17,10 +17,10 @@
 
 namespace ballmouse::sim {
 
-// firmware/README.md, "Pin map": the handshake lines, through the inverting MAX3232.
+// docs/bridge.md §10: the handshake lines, through the inverting MAX3232.
 constexpr ControlLines kBridgeControlLines = {Pin{'C', 6}, Pin{'D', 4}, Pin{'D', 7}, true};
 
-// USB 2.0 9.6 and firmware/README.md: the bridge's one HID interface.
+// USB 2.0 9.6 and docs/bridge.md §3.1: the bridge's one HID interface.
 constexpr std::uint16_t kBridgeInterface = 0;
 
 class SimulatedBridge {
@@ -37,7 +37,7 @@ class SimulatedBridge {
   // Waits up to `attach_within` for the bridge to attach, then enumerates it like Linux; the
   // host polls its reports from then on.
   EnumeratedDevice enumerate(Cycles attach_within = milliseconds(2000));
-  // Waits up to `within` for the bridge to detach and attach again (firmware/README.md: after
+  // Waits up to `within` for the bridge to detach and attach again (docs/bridge.md §6: after
   // a change of USB identity), then enumerates it. Nothing when it never re-attached.
   std::optional<EnumeratedDevice> wait_for_reenumeration(Cycles within);
 

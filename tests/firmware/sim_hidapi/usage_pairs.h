@@ -1,7 +1,7 @@
 // The (usage page, usage) entries hidapi 0.13's hidraw backend lists for one device: one per
-// Collection item that has a Usage in scope, in descriptor order (hid.md 8.1: on Linux a
-// 3Dconnexion device shows up as (1, 8), (0xFF00, 1), ... all with the same path; fixed only in
-// 0.14). Reproducing that keeps the host's de-duplication honest.
+// Collection item that has a Usage in scope, in descriptor order (docs/hid-devices.md §6.1: on
+// Linux a 3Dconnexion device shows up as (1, 8), (0xFF00, 1), ... all with the same path; fixed
+// only in 0.14). Reproducing that keeps the host's de-duplication honest.
 #pragma once
 
 #include <cstdint>

@@ -6,7 +6,7 @@ is served over USB/IP by linux_usb_bridge_server. A stock Debian kernel, fetched
 cached outside the build tree, boots in QEMU with a busybox initramfs built here, imports the
 bridge through vhci-hcd and runs guest/init.sh. The guest only reports; every expectation is
 computed here from `ballmouse decode` of the bytes the emulated ball sent, through the bridge's
-documented mapping (protocol/bridge_mapping.h, firmware/README.md), and compared here.
+documented mapping (protocol/bridge_mapping.h, docs/bridge.md §4), and compared here.
 """
 import argparse
 import gzip
@@ -50,13 +50,13 @@ MODEL = "4000flx"
 # The checks that play the motion script, each its own recording segment on the server.
 SCRIPTED_CHECKS = ["evdev", "monitor", "spacenavd", "reattach"]
 
-# Wire-order Spaceball values (serial-protocols.md 1): every axis moves both ways, within the
+# Wire-order Spaceball values (docs/protocols.md §1): every axis moves both ways, within the
 # 4000's range, and the big-endian bytes (0D 11, F3 11, 13 5E, 05 11, FB 0D, 04 13) include 0D,
 # 11, 13 and 5E, which the ball sends escaped.
 MOTION = [0x0D11, -0x0CEF, 0x135E, 0x0511, -0x04F3, 0x0413]
 # Buttons change one at a time, as evdev and spacenavd report each bit on its own.
 BUTTONS = [0x001, 0x000, 0x040, 0x840, 0x800, 0x000]
-# firmware/README.md and protocol/bridge_mapping.h, spacemouse-pro: serial button k -> usage.
+# docs/bridge.md §4.3 and protocol/bridge_mapping.h, spacemouse-pro: serial button k -> usage.
 PRO_BUTTON_USAGES = [13, 14, 15, 16, 23, 26, 24, 25, 1, 2, 3, 5, 6, 9, 27]
 DEAD_ZONE = 4  # default_bridge_settings()
 HID_RANGE = 350
@@ -267,7 +267,7 @@ def bridge_scale(canonical):
 
 
 def hid_frame(canonical):
-    """hid.md 7: X = tx, Y = -tz, Z = -ty, Rx = rx, Ry = -rz, Rz = -ry."""
+    """docs/bridge.md §4.1: X = tx, Y = -tz, Z = -ty, Rx = rx, Ry = -rz, Rz = -ry."""
     tx, ty, tz, rx, ry, rz = canonical
     return [tx, -tz, -ty, rx, -rz, -ry]
 
@@ -385,7 +385,7 @@ def check_evdev(results, lines, events):
         changed = usage_mask(mask) ^ usage_mask(before)
         for bit in range(32):
             if changed & (1 << bit):
-                # hid.md 2: Button usage n is evdev code BTN_MISC + n - 1.
+                # docs/hid-devices.md §2: Button usage n is evdev code BTN_MISC + n - 1.
                 expected_keys.append((0x100 + bit, 1 if usage_mask(mask) & (1 << bit) else 0))
         before = mask
     results.check("evdev: the buttons arrive as their keys", bool(keys) and keys == expected_keys,
@@ -518,7 +518,7 @@ def check_guest(args, work, console, qemu_status, server_status):
         check_spacenavd(results, lines, decoded("spacenavd"))
     if (lines := section("led")) is not None:
         sent = (recorded / "led.bridge.bin").read_bytes()
-        # firmware/README.md: on a 4000 the LED going on is a beep, the command S.
+        # docs/bridge.md §4.4: on a 4000 the LED going on is a beep, the command S.
         results.check("LED report: the emulated ball receives the beep",
                       b"S" in sent and "written 04 01" in lines,
                       f"the bridge sent {sent!r} after the report")
