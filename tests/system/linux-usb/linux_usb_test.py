@@ -385,7 +385,7 @@ def check_evdev(results, lines, events):
         changed = usage_mask(mask) ^ usage_mask(before)
         for bit in range(32):
             if changed & (1 << bit):
-                # docs/hid-devices.md §2: Button usage n is evdev code BTN_MISC + n - 1.
+                # docs/hid-devices.md §1.1: Button usage n is evdev code BTN_MISC + n - 1.
                 expected_keys.append((0x100 + bit, 1 if usage_mask(mask) & (1 << bit) else 0))
         before = mask
     results.check("evdev: the buttons arrive as their keys", bool(keys) and keys == expected_keys,
