@@ -13,7 +13,7 @@ packages=(
   libglfw3-dev libepoxy-dev libimgui-dev libstb-dev
   # tests and benchmarks
   libgtest-dev libbenchmark-dev spacenavd libspnav-dev
-  xvfb xauth mesa-utils
+  xvfb xauth mesa-utils xdotool
   # the Linux USB/HID test: a Debian kernel booted under QEMU (the kernel itself is fetched
   # at test time by tests/system/linux-usb)
   qemu-system-x86 busybox-static

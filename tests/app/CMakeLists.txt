@@ -21,14 +21,20 @@ foreach(name IN LISTS window_tests)
   set_tests_properties(app.${name} PROPERTIES LABELS app TIMEOUT 180)
 endforeach()
 
-# `ballmouse-sculpt --serial` reading `ballmouse emulate` for every model.
+# With `ballmouse emulate` on a pty: serial_device reads it through `ballmouse-sculpt --serial`
+# for every model; real_hands drives the window with real X input (xdotool) while the emulated
+# Spaceball turns the object, answers the restore offer by its button, and replays the session
+# log headless to the same mesh.
 if(XVFB_RUN)
-  add_test(NAME app.serial_device
-           COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24"
-                   ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/serial_device_test.py
-                   --program $<TARGET_FILE:ballmouse-sculpt> --ballmouse $<TARGET_FILE:ballmouse>
-                   --workdir ${CMAKE_CURRENT_BINARY_DIR}/serial_device)
-  set_tests_properties(app.serial_device PROPERTIES LABELS app TIMEOUT 180)
+  foreach(name IN ITEMS serial_device real_hands)
+    add_test(NAME app.${name}
+             COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24"
+                     ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/${name}_test.py
+                     --program $<TARGET_FILE:ballmouse-sculpt>
+                     --ballmouse $<TARGET_FILE:ballmouse>
+                     --workdir ${CMAKE_CURRENT_BINARY_DIR}/${name})
+    set_tests_properties(app.${name} PROPERTIES LABELS app TIMEOUT 300)
+  endforeach()
 endif()
 
 # A steady push through the emulated device turns the object by value × time: the session log
