@@ -161,81 +161,78 @@ def first_index(events, predicate, start=0):
     return next((k for k in range(start, len(events)) if predicate(events[k])), None)
 
 
-def main():
-    parser = argparse.ArgumentParser()
-    parser.add_argument("--program", required=True)
-    parser.add_argument("--ballmouse", required=True)
-    parser.add_argument("--workdir", required=True, type=pathlib.Path)
-    args = parser.parse_args()
-    work = args.workdir
-    shutil.rmtree(work, ignore_errors=True)
-    work.mkdir(parents=True)
-    check = Checks()
-    if shutil.which("xdotool") is None:
-        check(False, "xdotool is not installed (scripts/setup.sh installs it)")
-        check.finish()
+class Place:
+    """The test's folder, and the environment of a user in it who has started the sculptor before
+    (the how-to help was shown then)."""
 
-    env = {key: os.environ[key] for key in ("PATH", "DISPLAY", "XAUTHORITY") if key in os.environ}
-    env.update(HOME=str(work / "home"), XDG_CONFIG_HOME=str(work / "config"),
-               XDG_STATE_HOME=str(work / "state"))
-    # A returning user: the how-to help was shown on an earlier start.
-    (work / "state" / "ballmouse").mkdir(parents=True)
-    (work / "state" / "ballmouse" / "help-shown").write_text("shown\n")
-    recovery = work / "state" / "ballmouse" / "recovery"
-    settings = work / "config" / "ballmouse" / "imgui.ini"
-    log = work / "session.jsonl"
-    live = work / "live.ply"
-    (work / "script.jsonl").write_text(SCRIPT)
+    def __init__(self, work):
+        shutil.rmtree(work, ignore_errors=True)
+        (work / "state" / "ballmouse").mkdir(parents=True)
+        (work / "state" / "ballmouse" / "help-shown").write_text("shown\n")
+        self.work = work
+        self.env = {key: os.environ[key] for key in ("PATH", "DISPLAY", "XAUTHORITY")
+                    if key in os.environ}
+        self.env.update(HOME=str(work / "home"), XDG_CONFIG_HOME=str(work / "config"),
+                        XDG_STATE_HOME=str(work / "state"))
+        self.recovery = work / "state" / "ballmouse" / "recovery"
+        self.settings = work / "config" / "ballmouse" / "imgui.ini"
+        self.log = work / "session.jsonl"
 
-    link = work / "ball"
-    emulator = subprocess.Popen(
-        command(args.ballmouse, "emulate", "--model", "4000flx", "--link", link, "--script",
-                work / "script.jsonl", "--duration", EMULATOR_S), env=env,
-        stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    def start(self, *words):
+        return subprocess.Popen(command(*words), env=self.env, stdout=subprocess.DEVNULL,
+                                stderr=subprocess.PIPE, text=True)
+
+    def events(self):
+        return log_events(self.log)
+
+    def logged(self, predicate):
+        return lambda: first_index(self.events(), predicate) is not None
+
+
+def is_undo(event):
+    return event.get("ev") == "key" and event.get("key") == "z" and event.get("mods") == ["ctrl"]
+
+
+def sculpt_with_both_hands(args, place, check):
+    """The session: the ball turning all along, the mouse and keys as listed at the top. Returns
+    the mesh the window saved."""
+    link = place.work / "ball"
+    (place.work / "script.jsonl").write_text(SCRIPT)
+    emulator = place.start(args.ballmouse, "emulate", "--model", "4000flx", "--link", link,
+                           "--script", place.work / "script.jsonl", "--duration", EMULATOR_S)
     wait_for(link.exists, 10)
-    sculptor = subprocess.Popen(
-        command(args.program, "--serial", link, "--out", log, "--size", f"{WIDTH}x{HEIGHT}"),
-        env=env,
-        stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
-
-    def events():
-        return log_events(log)
-
-    def logged(predicate, start=0):
-        return lambda: first_index(events(), predicate, start) is not None
-
+    sculptor = place.start(args.program, "--serial", link, "--out", place.log, "--size",
+                           f"{WIDTH}x{HEIGHT}")
+    live = place.work / "live.ply"
     try:
         hands = Hands(sculptor.pid)
-        check(wait_for(lambda: tools_panel_place(settings) is not None, 30),
-              f"the panels' places never reached {settings}")
-        check(wait_for(logged(lambda e: e.get("ev") == "motion" and e["axes"] == TURN), 30),
+        check(wait_for(lambda: tools_panel_place(place.settings) is not None, 30),
+              f"the panels' places never reached {place.settings}")
+        check(wait_for(place.logged(lambda e: e.get("ev") == "motion" and e["axes"] == TURN), 30),
               "the emulated ball's turn never reached the session log")
-        panel = tools_panel_place(settings) or (0.0, 0.0)
+        panel = tools_panel_place(place.settings) or (0.0, 0.0)
 
-        # One hand turns the object, the other picks the select tool and sweeps across it.
         hands.click(tool_button(panel, "Select"))
-        check(wait_for(logged(lambda e: is_command(e, "tool", tool="select")), 10),
+        check(wait_for(place.logged(lambda e: is_command(e, "tool", tool="select")), 10),
               "a click on the Select button did not pick the select tool")
         hands.drag((MIDDLE[0] - 90, MIDDLE[1] - 70), (MIDDLE[0] + 90, MIDDLE[1] + 70), 2.0)
 
-        # Two pinches with the deform tool, each committed with Enter; Ctrl+Z undoes the second.
         hands.click(tool_button(panel, "Deform"))
-        check(wait_for(logged(lambda e: is_command(e, "tool", tool="deform")), 10),
+        check(wait_for(place.logged(lambda e: is_command(e, "tool", tool="deform")), 10),
               "a click on the Deform button did not pick the deform tool")
         hands.drag(MIDDLE, (MIDDLE[0] + 40, MIDDLE[1] - 80), 1.5)
         hands.chord("Return")
         hands.drag((MIDDLE[0] - 30, MIDDLE[1] + 40), (MIDDLE[0] - 90, MIDDLE[1] + 100), 1.5)
         hands.chord("Return")
         hands.chord("ctrl", "z")
-        check(wait_for(logged(lambda e: e.get("ev") == "key" and e.get("key") == "z" and
-                              e.get("mods") == ["ctrl"]), 10),
-              "Ctrl+Z never reached the session as an undo")
+        check(wait_for(place.logged(is_undo), 10), "Ctrl+Z never reached the session as an undo")
+
         hands.save_as(live)
         check(wait_for(live.exists, 20), "Ctrl+S with the path typed saved nothing")
         saved = live.read_bytes() if live.exists() else b"?"
-        check(wait_for(lambda: (recovery / "recovery.jsonl").exists() and
-                       (recovery / "mesh.ply").exists() and
-                       (recovery / "mesh.ply").read_bytes() == saved, 30),
+        mesh, recovery_log = place.recovery / "mesh.ply", place.recovery / "recovery.jsonl"
+        check(wait_for(lambda: recovery_log.exists() and mesh.exists() and
+                       mesh.read_bytes() == saved, 30),
               "the recovery file never held the saved work")
     finally:
         running = sculptor.poll() is None
@@ -244,67 +241,78 @@ def main():
         emulator.terminate()
         emulator.communicate(timeout=30)
     check(running, f"the sculptor ended by itself: {errors[-800:]}")
+    return saved
 
-    # The log, as the sculptor recorded it: every step, in order, and both hands at once.
-    recorded = events()
-    select = first_index(recorded, lambda e: is_command(e, "tool", tool="select"))
-    sweep = first_index(recorded, lambda e: e.get("ev") == "press", select or 0)
-    sweep_end = first_index(recorded, lambda e: e.get("ev") == "release", sweep or 0)
-    deform = first_index(recorded, lambda e: is_command(e, "tool", tool="deform"), sweep_end or 0)
-    pinches = [k for k, e in enumerate(recorded)
-               if deform is not None and k > deform and e.get("ev") == "press"]
-    commits = [k for k, e in enumerate(recorded)
-               if deform is not None and k > deform and e.get("ev") == "key" and
-               e.get("key") == "enter"]
-    undo = first_index(recorded, lambda e: e.get("ev") == "key" and e.get("key") == "z" and
-                       e.get("mods") == ["ctrl"])
-    two_pinches = len(pinches) >= 2 and len(commits) >= 2
-    steps = [select, sweep, sweep_end, deform]
-    if two_pinches:
-        steps += [pinches[0], commits[0], pinches[1], commits[1], undo]
-    check(two_pinches and None not in steps and steps == sorted(steps),
-          f"the log does not hold select, sweep, deform, two pinches with Enter, Ctrl+Z in order "
-          f"(at {steps}, pinches {pinches}, commits {commits})")
-    if None not in (sweep, sweep_end):
-        during = recorded[sweep + 1:sweep_end]
-        kinds = ["device" if is_device(e) else "mouse" for e in during
-                 if is_device(e) or e.get("ev") == "mouse"]
-        turns = sum(1 for e in during if is_device(e))
-        moves = kinds.count("mouse")
-        alternations = sum(1 for a, b in zip(kinds, kinds[1:]) if a != b)
-        check(turns >= 10 and moves >= 10 and alternations >= 10,
-              f"device motion and the sweep did not interleave: {turns} device events and "
-              f"{moves} mouse moves during the sweep, {alternations} alternations")
 
-    # Replayed headless, the log gives what was saved, byte for byte; its prefixes show what each
-    # drag and the undo did.
+def recorded_steps(events, check):
+    """Where the log holds each step, in the order they were taken; None if one is missing."""
+    select = first_index(events, lambda e: is_command(e, "tool", tool="select"))
+    sweep = first_index(events, lambda e: e.get("ev") == "press", select or 0)
+    sweep_end = first_index(events, lambda e: e.get("ev") == "release", sweep or 0)
+    deform = first_index(events, lambda e: is_command(e, "tool", tool="deform"), sweep_end or 0)
+    after_deform = [(k, e) for k, e in enumerate(events) if deform is not None and k > deform]
+    pinches = [k for k, e in after_deform if e.get("ev") == "press"]
+    commits = [k for k, e in after_deform if e.get("ev") == "key" and e.get("key") == "enter"]
+    undo = first_index(events, is_undo)
+    steps = [select, sweep, sweep_end, deform, *pinches[:2], *commits[:2], undo]
+    found = (None not in steps and len(pinches) >= 2 and len(commits) >= 2 and
+             sorted(steps) == [select, sweep, sweep_end, deform, pinches[0], commits[0],
+                               pinches[1], commits[1], undo])
+    check(found, f"the log does not hold select, sweep, deform, two pinches with Enter, Ctrl+Z "
+          f"in order (at {steps})")
+    if not found:
+        return None
+    return {"sweep": sweep, "sweep_end": sweep_end, "pinches": pinches[:2],
+            "commits": commits[:2]}
+
+
+def check_both_hands_at_once(events, steps, check):
+    """During the sweep the device's motion and the mouse's moves come by turns."""
+    during = events[steps["sweep"] + 1:steps["sweep_end"]]
+    kinds = ["device" if is_device(e) else "mouse" for e in during
+             if is_device(e) or e.get("ev") == "mouse"]
+    turns, moves = kinds.count("device"), kinds.count("mouse")
+    alternations = sum(1 for a, b in zip(kinds, kinds[1:]) if a != b)
+    check(turns >= 10 and moves >= 10 and alternations >= 10,
+          f"device motion and the sweep did not interleave: {turns} device events and "
+          f"{moves} mouse moves during the sweep, {alternations} alternations")
+
+
+def check_replays(args, place, steps, saved, check):
+    """Replayed headless, the log gives the saved mesh byte for byte; its beginnings show what
+    each drag and the undo did."""
+    lines = place.log.read_text().splitlines()
+
     def replay(upto, name):
-        prefix = work / f"{name}.jsonl"
-        prefix.write_text(''.join(line + '\n' for line in log.read_text().splitlines()[:upto]))
-        out = work / f"{name}.ply"
-        result = subprocess.run(command(args.program, "--headless", "--replay", prefix, "--save", out),
-                                capture_output=True, text=True, env=env, timeout=120)
+        prefix = place.work / f"{name}.jsonl"
+        prefix.write_text("".join(line + "\n" for line in lines[:upto]))
+        out = place.work / f"{name}.ply"
+        result = subprocess.run(
+            command(args.program, "--headless", "--replay", prefix, "--save", out),
+            capture_output=True, text=True, env=place.env, timeout=120)
         check(result.returncode == 0, f"headless replay of {prefix}: {result.stderr[-600:]}")
         return out.read_bytes() if out.exists() else name.encode()
 
-    whole = replay(len(log.read_text().splitlines()), "replayed")
+    whole = replay(len(lines), "replayed")
     check(whole == saved, "the recorded log replayed headless is not the mesh the window saved")
-    if two_pinches and None not in steps:
-        before = replay(pinches[0], "before-pinching")
-        first = replay(commits[0] + 1, "first-pinch")
-        second = replay(commits[1] + 1, "second-pinch")
-        check(first != before, "the first drag with the deform tool changed nothing")
-        check(second != first, "the second drag with the deform tool changed nothing")
-        check(whole == first, "Ctrl+Z did not bring back the mesh before the second drag")
+    if steps is None:
+        return
+    before = replay(steps["pinches"][0], "before-pinching")
+    first = replay(steps["commits"][0] + 1, "first-pinch")
+    second = replay(steps["commits"][1] + 1, "second-pinch")
+    check(first != before, "the first drag with the deform tool changed nothing")
+    check(second != first, "the second drag with the deform tool changed nothing")
+    check(whole == first, "Ctrl+Z did not bring back the mesh before the second drag")
 
-    # The next start offers the killed work back; its Restore button brings it.
-    sculptor = subprocess.Popen(command(args.program, "--no-device", "--size", f"{WIDTH}x{HEIGHT}"),
-                                env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
-                                text=True)
-    restored = work / "restored.ply"
+
+def restore_after_kill(args, place, saved, check):
+    """The next start offers the killed work back; its Restore button brings it, and a clean
+    quit (Ctrl+Q) leaves no recovery file."""
+    sculptor = place.start(args.program, "--no-device", "--size", f"{WIDTH}x{HEIGHT}")
+    restored = place.work / "restored.ply"
     try:
         hands = Hands(sculptor.pid)
-        hands.click(restore_button(recovery))
+        hands.click(restore_button(place.recovery))
         hands.save_as(restored)
         check(wait_for(restored.exists, 20), "after the Restore click Ctrl+S saved nothing")
         check(restored.exists() and restored.read_bytes() == saved,
@@ -315,9 +323,29 @@ def main():
         if sculptor.poll() is None:
             sculptor.send_signal(signal.SIGKILL)
         _, errors = sculptor.communicate(timeout=30)
-    check(sculptor.returncode == 0, f"the restored session exited {sculptor.returncode}: "
-          f"{errors[-800:]}")
-    check(not (recovery / "recovery.jsonl").exists(), "a clean exit left the recovery file")
+    check(sculptor.returncode == 0,
+          f"the restored session exited {sculptor.returncode}: {errors[-800:]}")
+    check(not (place.recovery / "recovery.jsonl").exists(), "a clean exit left the recovery file")
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--program", required=True)
+    parser.add_argument("--ballmouse", required=True)
+    parser.add_argument("--workdir", required=True, type=pathlib.Path)
+    args = parser.parse_args()
+    check = Checks()
+    if shutil.which("xdotool") is None:
+        check(False, "xdotool is not installed (scripts/setup.sh installs it)")
+        check.finish()
+    place = Place(args.workdir)
+    saved = sculpt_with_both_hands(args, place, check)
+    events = place.events()
+    steps = recorded_steps(events, check)
+    if steps is not None:
+        check_both_hands_at_once(events, steps, check)
+    check_replays(args, place, steps, saved, check)
+    restore_after_kill(args, place, saved, check)
     check.finish()
 
 
