@@ -23,6 +23,11 @@ ROTATION_GAIN = 1.0 / 4096.0  # radians per count (apply_motion.h)
 TRANSLATION_GAIN = 1.0 / 4096.0  # per count, times the distance to the centre of rotation
 MOTION_RATE = 40.0  # motion events per second while the ball is turned
 MOUSE_RATE = 50.0  # mouse events per second while the mouse moves
+HEAD_PULL = 1.15  # how far the top of the sphere is pulled up into a head
+# Where the right eye is on the head, as it stands after the pull, and how big and deep.
+EYE, EYE_RADIUS, EYE_DEPTH = [0.5, 1.5, 0.3], 0.15, 0.1
+# The back of the neck, pressed in toward the front.
+NAPE, NAPE_RADIUS, NAPE_DEPTH = [0.0, 1.05, -0.8], 0.45, 0.25
 
 
 def rotation(vector):
@@ -171,10 +176,13 @@ class Log:
 def start(log):
     log.event("viewport", w=WIDTH, h=HEIGHT)
     log.command("primitive", shape="icosphere", frequency=20)
-    log.pause(1.0)
+    # A penguin is the same on its left and right: the mirror across x makes every deformation
+    # on both sides.
+    log.command("mirror", axis="x")
+    log.pause(0.5)
     # A first look around: the ball turns the sphere this way and that.
-    log.turn([0, 1, 0], 35, 1.2)
-    log.turn([0, 1, 0], -35, 1.2)
+    log.turn([0, 1, 0], 35, 0.9)
+    log.turn([0, 1, 0], -35, 0.9)
     log.pause(0.3)
 
 
@@ -200,7 +208,7 @@ def pull_up_the_head(log):
     log.command("tool", tool="deform")
     log.move_mouse(log.screen(top), 0.6)
     log.pinch(apex=top)
-    log.pull(0, -1.15, 1.6)
+    log.pull(0, -HEAD_PULL, 1.2)
     log.release()
     # The drag followed the tilted screen: seen from the side, the head leans back. Turning the
     # figure and dragging again adds to the same deformation.
@@ -231,96 +239,84 @@ def select_disc(log, centre, radius):
     log.pause(0.3)
 
 
-def pull_the_beak(log):
-    """A small region at the front of the head, pinched on the symmetry plane and pulled forward
-    with the pointed cusp decay."""
+def select_and_pinch(log, point, radius, falloff, first_pull=(0.0, 0.01)):
+    """A disc at the point (facing the user) selected, and the deformation started there with a
+    first short drag; the caller turns the figure and drags on."""
     log.command("tool", tool="select")
     log.command("select-none")
-    root = [0.0, 1.47, 0.61]  # the front of the head, where the face was pulled up to
-    select_disc(log, root, 0.2)
-    log.command("falloff", falloff="cusp")
+    select_disc(log, point, radius)
+    log.command("falloff", falloff=falloff)
     log.command("tool", tool="deform")
-    log.pinch(apex=root)
-    log.pull(0, 0.035, 0.4)  # the tip a little down
+    log.pinch(apex=point)
+    log.pull(*first_pull, 0.3)
     log.release()
-    log.turn([0, 1, 0], 90, 1.2)
+
+
+def drag_and_commit(log, right, down, seconds):
     log.pinch()
-    log.pull(0.65, 0, 1.0)
+    log.pull(right, down, seconds)
     log.release()
-    log.turn([0, 1, 0], -50, 1.0)  # a look from three quarters before committing
     log.commit()
-    log.turn([0, 1, 0], -40, 0.8)
+
+
+def press_in_the_eyes(log):
+    """An eye pressed into the right side of the head; the mirror presses in the left one."""
+    log.turn([0, 1, 0], -90, 1.0)  # its right side toward the user
+    select_and_pinch(log, EYE, EYE_RADIUS, "bell")
+    log.turn([0, 1, 0], 90, 1.0)  # from the front, into the side is the screen's left
+    drag_and_commit(log, -EYE_DEPTH, 0, 0.4)
+
+
+def pull_the_beak(log):
+    """A small region at the front of the head, pinched on the symmetry plane and pulled forward
+    into a cone."""
+    root = [0.0, 1.47, 0.61]  # the front of the head, where the face was pulled up to
+    select_and_pinch(log, root, 0.24, "linear", (0, 0.1))  # the tip a little down
+    log.turn([0, 1, 0], 90, 1.0)
+    drag_and_commit(log, 0.65, 0, 1.0)
+    log.turn([0, 1, 0], -90, 1.0)
 
 
 def pull_the_flippers(log):
-    """One flipper pulled out from the figure's side; the mirror makes the other."""
-    log.command("mirror", axis="x")
-    log.command("tool", tool="select")
-    log.command("select-none")
-    log.turn([0, 1, 0], -75, 1.4)  # its right side toward the user
-    flipper = on_sphere(1, 0.3, 0.1)
-    select_disc(log, flipper, 0.44)
-    log.command("falloff", falloff="bell")
-    log.command("tool", tool="deform")
-    log.pinch(apex=flipper)
-    log.pull(0, 0.1, 0.5)  # down along the side
-    log.release()
+    """One flipper pulled out from the figure's side and down along it; the mirror makes the
+    other."""
+    log.turn([0, 1, 0], -75, 1.1)  # its right side toward the user
+    select_and_pinch(log, on_sphere(1, 0.3, 0.1), 0.44, "bell", (0, 0.35))  # down the side
     # Seen from the front, the screen's right is straight out of the figure's side.
-    log.turn([0, 1, 0], 75, 1.4)
-    log.pinch()
-    log.pull(0.3, 0, 1.0)
-    log.release()
-    log.commit()
+    log.turn([0, 1, 0], 75, 1.1)
+    drag_and_commit(log, 0.35, 0, 1.0)
 
 
 def pull_the_feet(log):
     """One foot pulled forward and down from the bottom front; the mirror makes the other."""
-    log.command("tool", tool="select")
-    log.command("select-none")
-    toe = on_sphere(0.4, -0.85, 0.45)
     # Turned until the place faces the user, so that the cursor disc covers all around it.
     log.turn([0, 1, 0], -40, 1.0)
     log.turn([1, 0, 0], -55, 1.2)
-    select_disc(log, toe, 0.4)
-    log.command("falloff", falloff="bell")
-    log.command("tool", tool="deform")
-    log.pinch(apex=toe)
-    log.pull(0, 0.015, 0.3)
-    log.release()
+    select_and_pinch(log, on_sphere(0.4, -0.85, 0.45), 0.4, "bell", (0, 0.015))
     log.turn([1, 0, 0], 55, 1.2)
     log.turn([0, 1, 0], 130, 1.6)  # the figure faces right
-    log.pinch()
-    log.pull(0.3, 0.2, 1.0)  # forward and down, the way the foot points
-    log.release()
-    log.commit()
-    log.command("mirror", axis="none")
+    drag_and_commit(log, 0.3, 0.2, 1.0)  # forward and down, the way the foot points
 
 
-def pull_the_tail(log):
-    """A short pointed tail at the bottom of the back, pinched on the symmetry plane."""
-    log.command("tool", tool="select")
-    log.command("select-none")
-    log.turn([0, 1, 0], 90, 1.2)  # its back toward the user
-    tail = on_sphere(0.0, -0.45, -0.9)
-    select_disc(log, tail, 0.18)
-    log.command("falloff", falloff="cusp")
-    log.command("tool", tool="deform")
-    log.pinch(apex=tail)
-    log.pull(0, 0.02, 0.3)
-    log.release()
-    log.turn([0, 1, 0], -90, 1.2)  # the figure faces right
-    log.pinch()
-    log.pull(-0.3, 0, 0.8)
-    log.release()
-    log.commit()
+def shape_the_back(log):
+    """The nape pressed in under the back of the head, and a short pointed tail at the bottom of
+    the back, both on the symmetry plane."""
+    log.turn([0, 1, 0], 90, 1.1)  # its back toward the user
+    select_and_pinch(log, NAPE, NAPE_RADIUS, "bell")
+    log.turn([0, 1, 0], -90, 1.1)  # the figure faces right
+    drag_and_commit(log, NAPE_DEPTH, 0, 0.5)
+    log.turn([0, 1, 0], 90, 1.1)
+    select_and_pinch(log, on_sphere(0.0, -0.45, -0.9), 0.18, "cusp", (0, 0.02))
+    log.turn([0, 1, 0], -90, 1.1)
+    drag_and_commit(log, -0.3, 0, 0.8)
 
 
 def show_it_round(log):
     """The finished figure, turned round once more for the user to see, and left in a three
-    quarter view that shows the beak, a flipper and both feet."""
+    quarter view that shows the beak, an eye, a flipper and both feet."""
     log.command("tool", tool="navigate")
     log.command("select-none")
-    log.turn([0, 1, 0], 305, 5.5)
+    log.turn([0, 1, 0], 305, 3.2)
     log.turn([1, 0, 0], 12, 0.6)
 
 
@@ -329,9 +325,10 @@ def main():
     start(log)
     pull_up_the_head(log)
     pull_the_beak(log)
+    press_in_the_eyes(log)
     pull_the_flippers(log)
     pull_the_feet(log)
-    pull_the_tail(log)
+    shape_the_back(log)
     show_it_round(log)
     log.write(pathlib.Path(__file__).with_name("penguin.jsonl"))
 
