@@ -12,7 +12,7 @@ import sys
 # A Markdown file's name as prose and code write it: path characters ending in ".md".
 MARKDOWN_NAME = re.compile(r"(?<![\w./-])([\w./-]*[\w-]\.md)\b")
 # A citation: the file, then one or more sections, "§3.2", "§3.2, §4" or "§3.2 and §4".
-CITATION = re.compile(r"([\w./-]+\.md) (§\d+(?:\.\d+)*(?:(?:, | and )§\d+(?:\.\d+)*)*)")
+CITATION = re.compile(r"([\w./-]+\.md) (§\d+(?:\.\d+)*(?:(?:, | and | to )§\d+(?:\.\d+)*)*)")
 SECTION = re.compile(r"§(\d+(?:\.\d+)*)")
 # "## 3 Spaceball", "### 3.2 The motion packet": the number, a space, the title.
 HEADING = re.compile(r"^#+ (\d+(?:\.\d+)*) \S")
@@ -37,7 +37,9 @@ def text_of(path):
 
 
 def resolve(name, citing, files):
-    """The repository path the name refers to, or None."""
+    """The repository path the name refers to, or None. A leading / is the repository root, as
+    in a GitHub link or a path built from the source directory (${PROJECT_SOURCE_DIR}/README.md)."""
+    name = name.lstrip("/")
     for base in (pathlib.PurePosixPath(citing).parent, pathlib.PurePosixPath()):
         parts = []
         for part in (base / name).parts:
