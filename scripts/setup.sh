@@ -14,6 +14,8 @@ packages=(
   # tests and benchmarks
   libgtest-dev libbenchmark-dev spacenavd libspnav-dev
   xvfb xauth mesa-utils
+  # the window tests' hands and eyes: xdotool drives the pointer and keys, xwd captures the screen
+  xdotool x11-apps
   # the Linux USB/HID test: a Debian kernel booted under QEMU (the kernel itself is fetched
   # at test time by tests/system/linux-usb)
   qemu-system-x86 busybox-static

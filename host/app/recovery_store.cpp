@@ -4,6 +4,7 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include <array>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
@@ -31,7 +32,8 @@ sculpt::SessionEvent without_file_writes(const sculpt::SessionEvent& event) {
 }
 
 // Work saved during a drag ends on its press: release what is held, as the user did, so that
-// the first mouse move after the restore does not carry on the drag with no button down.
+// the first mouse move after the restore does not carry on the drag with no button down. Work
+// saved during a push of the device ends with its values held, which would turn the object on.
 void end_gestures(Document& document, std::vector<std::string>& notices) {
   bool ended = false;
   for (const auto button :
@@ -41,6 +43,12 @@ void end_gestures(Document& document, std::vector<std::string>& notices) {
     ended = true;
   }
   if (ended) notices.push_back("the work was saved during a drag: the drag is ended");
+  // The rest packet's period is the time the frames already applied: the object stays put.
+  if (document.session().held_motion() != std::array<int16_t, 6>{}) {
+    const double acted = document.session().held_seconds_applied();
+    document.apply({std::nullopt, sculpt::MotionEvent{{}, acted}});
+    notices.push_back("the work was saved while the device was pushed: the push is ended");
+  }
 }
 
 std::string replay_events(std::istream& file, Document& document) {

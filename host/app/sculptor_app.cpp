@@ -21,7 +21,9 @@ namespace {
 
 // A replay as fast as frames allow still draws a frame at least this often.
 constexpr auto kReplayFrameBudget = std::chrono::milliseconds(12);
-// Frames drawn after an input, so that ImGui settles hover and popup state.
+// Frames drawn after an input (the window's or one that changed the document), so that ImGui
+// settles hover and popup state and shows what a click changed (a panel closed or collapsed)
+// without waiting for another event.
 constexpr int kSettleFrames = 2;
 // While the device's values are held, frames come at least this often (where the swap does not
 // wait for the display).
@@ -69,7 +71,8 @@ int SculptorApp::run() {
     if (std::string stopped = document_.take_recording_error(); !stopped.empty())
       report(stopped, true);
     draw_frame();
-    settle = document_.revision() != revision ? kSettleFrames : std::max(settle - 1, 0);
+    const bool changed = window_input_arrived_ || document_.revision() != revision;
+    settle = changed ? kSettleFrames : std::max(settle - 1, 0);
     if (!startup_replay_done_ && !replaying()) finish_startup_replay();
   }
   document_.stop_recording();
@@ -204,9 +207,10 @@ void SculptorApp::wait_for_input() {
 void SculptorApp::route_input() {
   std::vector<sculpt::SessionEvent> events;
   std::vector<WindowInput> inputs;
-  window_input_.take(inputs);
+  key_presses_.clear();
+  window_input_arrived_ = window_input_.take(inputs, key_presses_);
   for (const WindowInput& input : inputs)
-    pointer_.route(input, ui_wants_mouse(), document_.session(), events);
+    pointer_.route(input, ui_takes_mouse_at, document_.session(), events);
 
   std::vector<input::InputEvent> arrived;
   if (device_) device_->take(arrived);
@@ -287,8 +291,9 @@ void SculptorApp::draw_frame() {
   }
   imgui_->begin_frame();
   UiRequests requests;
-  draw_sculptor_ui({document_.session(), device_status_, timing_.stats(), document_.recording()},
-                   ui_state_, requests);
+  draw_sculptor_ui(
+      {document_.session(), device_status_, timing_.stats(), document_.recording(), key_presses_},
+      ui_state_, requests);
   RestoreChoice choice = RestoreChoice::undecided;
   if (restore_offered_) choice = draw_restore_offer(recovery_.directory());
   imgui_->end_frame();
@@ -416,8 +421,9 @@ void SculptorApp::save_mesh(const std::filesystem::path& path,
 }
 
 RenderSettings SculptorApp::render_settings(bool command_line_capture) const {
-  RenderSettings settings = ui_state_.render;
+  RenderSettings settings;
   static_cast<sculpt::ViewSettings&>(settings) = document_.session().view();
+  static_cast<RenderColours&>(settings) = ui_state_.colours;
   // --screenshot and --turntable show the object, the tools' marks only when asked for.
   if (command_line_capture && !options_.overlays) {
     settings.show_selection = false;

@@ -81,6 +81,8 @@ class SculptorApp {
 
   GuiWindow window_;
   WindowInputQueue window_input_;
+  std::vector<KeyPress> key_presses_;  // this frame's, for the interface's shortcuts
+  bool window_input_arrived_ = false;  // this frame had mouse or keyboard input
   std::unique_ptr<ImGuiLayer> imgui_;
   std::unique_ptr<SceneRenderer> renderer_;
   uint64_t renderer_generation_ = 0;  // the document generation the renderer's buffers mirror

@@ -10,7 +10,7 @@ sculpt::SessionEvent session_event(Input input) {
 
 }  // namespace
 
-void ViewPointer::route(const WindowInput& input, bool ui_wants_mouse,
+void ViewPointer::route(const WindowInput& input, const InterfaceAt& interface_at,
                         const sculpt::Session& session,
                         std::vector<sculpt::SessionEvent>& session_events) {
   const auto send_cursor = [&] {
@@ -22,13 +22,13 @@ void ViewPointer::route(const WindowInput& input, bool ui_wants_mouse,
   switch (input.kind) {
     case WindowInput::Kind::cursor:
       cursor_ = input.cursor;
-      if (ui_wants_mouse && !any_held()) return;
+      if (!any_held() && interface_at(cursor_)) return;
       send_cursor();
       if (auto motion = navigation_.move(cursor_, session))
         session_events.push_back(session_event(*motion));
       return;
     case WindowInput::Kind::press:
-      if (ui_wants_mouse || held_[index]) return;
+      if (held_[index] || interface_at(cursor_)) return;
       send_cursor();
       held_[index] = true;
       navigation_.press(input.button, session.tool(), cursor_);
@@ -41,7 +41,7 @@ void ViewPointer::route(const WindowInput& input, bool ui_wants_mouse,
       session_events.push_back(session_event(sculpt::ReleaseEvent{input.button}));
       return;
     case WindowInput::Kind::scroll:
-      if (ui_wants_mouse) return;
+      if (interface_at(cursor_)) return;
       if (auto motion = navigation_.scroll(input.scroll, session))
         session_events.push_back(session_event(*motion));
       return;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -15,12 +16,17 @@ namespace ballmouse::app {
 
 class ViewPointer {
  public:
+  // Whether the interface takes the mouse at a window position (a panel is there, a popup is
+  // open or a drag on a panel goes on).
+  using InterfaceAt = std::function<bool(glm::dvec2)>;
+
   /// @param[in] input            one mouse event of the window
-  /// @param[in] ui_wants_mouse   the interface is under the pointer or being dragged
+  /// @param[in] interface_at     asked where the event happens: a press goes to the interface
+  ///                             or the view by where it happens, whatever the frames before saw
   /// @param[in] session          the tool and the view, for navigation
   /// @param[out] session_events  what the session gets, in order
-  void route(const WindowInput& input, bool ui_wants_mouse, const sculpt::Session& session,
-             std::vector<sculpt::SessionEvent>& session_events);
+  void route(const WindowInput& input, const InterfaceAt& interface_at,
+             const sculpt::Session& session, std::vector<sculpt::SessionEvent>& session_events);
 
  private:
   bool any_held() const { return held_[0] || held_[1] || held_[2]; }

@@ -1,10 +1,12 @@
-// The mouse as GLFW reports it, queued by the window's callbacks for the main loop, which
-// decides where each event goes (the interface or the 3D view).
+// The mouse and the key presses as GLFW reports them, queued by the window's callbacks for the
+// main loop, which decides where each mouse event goes (the interface or the 3D view) and hands
+// the key presses, with the modifiers GLFW gave each, to the interface's shortcuts.
 #pragma once
 
 #include <glm/glm.hpp>
 #include <vector>
 
+#include "host/app/ui/sculptor_ui.h"
 #include "host/sculpt/session_event.h"
 
 struct GLFWwindow;
@@ -21,18 +23,25 @@ struct WindowInput {
 
 class WindowInputQueue {
  public:
-  /// Sets the window's mouse callbacks. Call before ImGui installs its own, which chain to these.
+  /// Sets the window's mouse and key callbacks. Call before ImGui installs its own, which chain
+  /// to these.
   void install(GLFWwindow* window);
 
-  /// Moves the queued input to the end of inputs.
-  void take(std::vector<WindowInput>& inputs);
+  /// Moves the queued mouse input to the end of mouse and the key presses to the end of keys.
+  ///
+  /// @return whether anything arrived since the last call (a key release too)
+  bool take(std::vector<WindowInput>& mouse, std::vector<KeyPress>& keys);
 
  private:
   static void on_cursor(GLFWwindow* window, double x, double y);
   static void on_button(GLFWwindow* window, int button, int action, int mods);
   static void on_scroll(GLFWwindow* window, double x, double y);
+  static void on_key(GLFWwindow* window, int key, int scancode, int action, int mods);
+  void push(const WindowInput& input);
 
   std::vector<WindowInput> queued_;
+  std::vector<KeyPress> key_presses_;
+  bool arrived_ = false;
 };
 
 }  // namespace ballmouse::app

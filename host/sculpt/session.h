@@ -94,6 +94,8 @@ class Session {
   // The device's values held as velocities (the last motion event with a period): the main loop
   // advances them at each frame while they are not all zero.
   const std::array<int16_t, 6>& held_motion() const { return held_motion_; }
+  // Seconds of the held values that advance events applied since their motion event.
+  double held_seconds_applied() const { return held_applied_; }
   const SweepSettings& sweep_settings() const { return sweep_settings_; }
   const ViewSettings& view() const { return view_; }
   const Deformation* deformation() const { return deformation_ ? &*deformation_ : nullptr; }

@@ -71,8 +71,7 @@ void print_line(const InputEvent& event, input::Clock::time_point start) {
     case InputEvent::Kind::disconnected:
       std::printf("disconnected: %s (%s)\n", event.device.c_str(), event.message.c_str());
       break;
-    case InputEvent::Kind::error:
-      std::printf("error: %s\n", event.message.c_str());
+    case InputEvent::Kind::error:  // DeviceWatch reports these on stderr: they never get here
       break;
   }
   std::fflush(stdout);

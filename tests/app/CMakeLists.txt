@@ -1,13 +1,14 @@
 # ballmouse-sculpt's window as a user runs it, under Xvfb (Mesa's llvmpipe): scripted replays
-# through the GUI path against the headless path, screenshots, the demo, the recovery file
-# and the panels' settings file.
+# through the GUI path against the headless path, screenshots, the demo, the recovery file,
+# the panels' settings file, and the window driven by hand with xdotool.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 find_program(XVFB_RUN xvfb-run)
 if(NOT XVFB_RUN)
   message(STATUS "xvfb-run not found: the sculptor's window tests are not registered")
   set(window_tests "")
 else()
-  set(window_tests replay_gui recovery view_settings settings)
+  set(window_tests replay_gui recovery view_settings settings panel_clicks redraw_after_input
+                   key_chords)
 endif()
 
 foreach(name IN LISTS window_tests)

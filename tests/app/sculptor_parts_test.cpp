@@ -57,23 +57,31 @@ WindowInput button(WindowInput::Kind kind, MouseButton which) {
   return input;
 }
 
+// Where the interface takes the mouse, for ViewPointer::route.
+bool nowhere(glm::dvec2) {
+  return false;
+}
+bool everywhere(glm::dvec2) {
+  return true;
+}
+
 // Routes the inputs through the pointer and applies what comes out.
 void drag(Document& document, ViewPointer& pointer, MouseButton which, glm::dvec2 from,
           glm::dvec2 to) {
   std::vector<sculpt::SessionEvent> events;
-  pointer.route(cursor(from.x, from.y), false, document.session(), events);
-  pointer.route(button(WindowInput::Kind::press, which), false, document.session(), events);
+  pointer.route(cursor(from.x, from.y), nowhere, document.session(), events);
+  pointer.route(button(WindowInput::Kind::press, which), nowhere, document.session(), events);
   for (const sculpt::SessionEvent& e : events)
     document.apply(e);
   for (int step = 1; step <= 4; ++step) {
     events.clear();
     const glm::dvec2 at = from + (to - from) * (step / 4.0);
-    pointer.route(cursor(at.x, at.y), false, document.session(), events);
+    pointer.route(cursor(at.x, at.y), nowhere, document.session(), events);
     for (const sculpt::SessionEvent& e : events)
       document.apply(e);
   }
   events.clear();
-  pointer.route(button(WindowInput::Kind::release, which), false, document.session(), events);
+  pointer.route(button(WindowInput::Kind::release, which), nowhere, document.session(), events);
   for (const sculpt::SessionEvent& e : events)
     document.apply(e);
 }
@@ -107,29 +115,51 @@ TEST(MouseNavigation, WheelAwayBringsTheObjectNearer) {
   WindowInput wheel;
   wheel.kind = WindowInput::Kind::scroll;
   wheel.scroll = 2.0;
-  pointer.route(wheel, false, document.session(), events);
+  pointer.route(wheel, nowhere, document.session(), events);
   for (const sculpt::SessionEvent& e : events)
     document.apply(e);
   EXPECT_GT(on_screen(document.session(), {1.0, 0.0, 0.0}).x, edge_before.x + 10.0);
+}
+
+TEST(ViewPointer, APressGoesWhereItHappensWhenThePointerArrivesWithIt) {
+  Document document = sphere();
+  ViewPointer pointer;
+  const auto panel_on_the_left = [](glm::dvec2 at) { return at.x < 100.0; };
+  std::vector<sculpt::SessionEvent> events;
+  // The pointer comes from the view onto the panel and presses there, in one poll.
+  pointer.route(cursor(400, 300), panel_on_the_left, document.session(), events);
+  events.clear();
+  pointer.route(cursor(50, 300), panel_on_the_left, document.session(), events);
+  pointer.route(button(WindowInput::Kind::press, MouseButton::left), panel_on_the_left,
+                document.session(), events);
+  pointer.route(button(WindowInput::Kind::release, MouseButton::left), panel_on_the_left,
+                document.session(), events);
+  EXPECT_TRUE(events.empty()) << "a press on the panel reached the view";
+  // And back into the view: the press there is the view's.
+  pointer.route(cursor(400, 300), panel_on_the_left, document.session(), events);
+  pointer.route(button(WindowInput::Kind::press, MouseButton::left), panel_on_the_left,
+                document.session(), events);
+  ASSERT_EQ(events.size(), 1u);  // the session already has the pointer there
+  EXPECT_TRUE(std::holds_alternative<sculpt::PressEvent>(events[0].input));
 }
 
 TEST(ViewPointer, TheInterfaceGetsThePointerButAViewDragEndsInTheView) {
   Document document = sphere();
   ViewPointer pointer;
   std::vector<sculpt::SessionEvent> events;
-  pointer.route(cursor(10, 10), true, document.session(), events);
-  pointer.route(button(WindowInput::Kind::press, MouseButton::left), true, document.session(),
+  pointer.route(cursor(10, 10), everywhere, document.session(), events);
+  pointer.route(button(WindowInput::Kind::press, MouseButton::left), everywhere, document.session(),
                 events);
   EXPECT_TRUE(events.empty()) << "the interface wanted the mouse";
 
-  pointer.route(button(WindowInput::Kind::release, MouseButton::left), true, document.session(),
+  pointer.route(button(WindowInput::Kind::release, MouseButton::left), everywhere,
+                document.session(), events);
+  pointer.route(cursor(400, 300), nowhere, document.session(), events);
+  pointer.route(button(WindowInput::Kind::press, MouseButton::left), nowhere, document.session(),
                 events);
-  pointer.route(cursor(400, 300), false, document.session(), events);
-  pointer.route(button(WindowInput::Kind::press, MouseButton::left), false, document.session(),
-                events);
-  pointer.route(cursor(20, 20), true, document.session(), events);
-  pointer.route(button(WindowInput::Kind::release, MouseButton::left), true, document.session(),
-                events);
+  pointer.route(cursor(20, 20), everywhere, document.session(), events);
+  pointer.route(button(WindowInput::Kind::release, MouseButton::left), everywhere,
+                document.session(), events);
   ASSERT_FALSE(events.empty());
   EXPECT_TRUE(std::holds_alternative<sculpt::ReleaseEvent>(events.back().input));
   EXPECT_TRUE(std::holds_alternative<sculpt::PressEvent>(events[1].input));
@@ -253,6 +283,15 @@ class RecoveryStoreTest : public ::testing::Test {
     ASSERT_TRUE(store.open(folder_, error)) << error;
     ASSERT_EQ(store.save(work), "");
   }
+  // Restores the work into restored, as the next start does; the notices it gave.
+  std::vector<std::string> restore_into(Document& restored) {
+    RecoveryStore store;
+    std::string error;
+    EXPECT_TRUE(store.open(folder_, error)) << error;
+    std::vector<std::string> notices;
+    EXPECT_EQ(store.restore(restored, notices), "");
+    return notices;
+  }
   std::filesystem::path folder_;
 };
 
@@ -284,13 +323,8 @@ TEST_F(RecoveryStoreTest, WorkSavedDuringADragComesBackWithTheDragEnded) {
   ASSERT_TRUE(work.session().pressed(MouseButton::left));
   ASSERT_NE(work.session().deformation(), nullptr);
   save_and_kill(work);  // the journal ends inside the drag
-  RecoveryStore store;
-  std::string error;
-  ASSERT_TRUE(store.open(folder_, error)) << error;
   Document restored;
-  std::vector<std::string> notices;
-  ASSERT_EQ(store.restore(restored, notices), "");
-  EXPECT_EQ(notices,
+  EXPECT_EQ(restore_into(restored),
             std::vector<std::string>{"the work was saved during a drag: the drag is ended"});
   EXPECT_FALSE(restored.session().pressed(MouseButton::left));
   // The pull so far is kept, and moving the mouse pulls no further.
@@ -299,7 +333,24 @@ TEST_F(RecoveryStoreTest, WorkSavedDuringADragComesBackWithTheDragEnded) {
   EXPECT_EQ(pulled, work.session().mesh_arrays().points);
   restored.apply(event(sculpt::MouseEvent{400.0, 200.0}));
   EXPECT_EQ(restored.session().mesh_arrays().points, pulled);
-  store.remove();
+}
+
+TEST_F(RecoveryStoreTest, WorkSavedDuringAPushComesBackWithTheObjectAtRest) {
+  Document work = sphere();
+  work.apply(command("deform", {{"apex", 3}, {"offset", {0.0, 0.2, 0.1}}}));
+  work.apply(event(sculpt::MotionEvent{{0, 0, 0, 0, 400, 0}, 0.0}));
+  work.apply(event(sculpt::AdvanceEvent{0.25}));
+  save_and_kill(work);  // the journal ends with the device's values held
+  Document restored;
+  EXPECT_EQ(restore_into(restored),
+            std::vector<std::string>{
+                "the work was saved while the device was pushed: the push is ended"});
+  EXPECT_EQ(restored.session().held_motion(), (std::array<int16_t, 6>{}));
+  // The object stands where the push left it, and time turns it no further.
+  const glm::dmat4 turned = restored.session().chain().node;
+  EXPECT_EQ(turned, work.session().chain().node);
+  restored.apply(event(sculpt::AdvanceEvent{0.5}));
+  EXPECT_EQ(restored.session().chain().node, turned);
 }
 
 TEST_F(RecoveryStoreTest, ASecondSculptorLeavesTheFolderAlone) {

@@ -27,11 +27,17 @@ TEST(ToolPalette, ClickingAToolSendsTheToolCommand) {
 
 TEST(ToolPalette, TheMouseOverAPanelBelongsToTheInterfaceAndElsewhereToTheView) {
   UiHarness ui;
-  ASSERT_TRUE(ui.locate("Tools", "Select (S)"));
-  EXPECT_TRUE(ui_wants_mouse());
+  const std::optional<ImVec2> button = ui.locate("Tools", "Select (S)");
+  ASSERT_TRUE(button);
   ImGui::GetIO().MousePos = ImVec2(640.0f, 300.0f);
   ui.frame();
-  EXPECT_FALSE(ui_wants_mouse());
+  // Decided by the position asked about, not by where ImGui last saw the pointer.
+  EXPECT_TRUE(ui_takes_mouse_at({button->x, button->y}));
+  EXPECT_FALSE(ui_takes_mouse_at({640.0, 300.0}));
+  ImGui::GetIO().MousePos = *button;
+  ui.frame();
+  EXPECT_TRUE(ui_takes_mouse_at({button->x, button->y}));
+  EXPECT_FALSE(ui_takes_mouse_at({640.0, 300.0}));
 }
 
 TEST(ToolPalette, ElementAndSweepSettingsGoToTheSession) {

@@ -123,7 +123,8 @@ void UiHarness::resize(int width, int height) {
 UiRequests UiHarness::frame() {
   ImGui::NewFrame();
   UiRequests requests;
-  draw_sculptor_ui(UiInputs{session, device, stats, recording}, state, requests);
+  draw_sculptor_ui(UiInputs{session, device, stats, recording, std::exchange(key_presses_, {})},
+                   state, requests);
   ImGui::Render();
   return requests;
 }
@@ -137,6 +138,7 @@ UiRequests UiHarness::press(int key, uint8_t modifiers) {
   ImGuiIO& io = ImGui::GetIO();
   hold_modifiers(io, modifiers);
   io.KeysDown[key] = true;
+  key_presses_.push_back({key, modifiers});
   UiRequests requests = frame();
   io.KeysDown[key] = false;
   append(requests, frame());

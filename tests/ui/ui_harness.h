@@ -31,8 +31,8 @@ class UiHarness {
   std::string frame_text();
   // The text the last frame drew, read back from ImGui's draw lists (glyph by glyph).
   std::string drawn_text() const;
-  // A frame with the key (GLFW code) pressed under the modifiers, then one with it released;
-  // the requests of the first.
+  // A frame with the key (GLFW code) pressed under the modifiers, as ImGui's key state and as
+  // the key press the window reports, then one with it released; the requests of both.
   UiRequests press(int key, uint8_t modifiers = 0);
   // The character typed (as a text field or the '?' shortcut receives it).
   UiRequests type(char character);
@@ -66,6 +66,7 @@ class UiHarness {
 
  private:
   ImGuiContext* context_;
+  std::vector<KeyPress> key_presses_;  // for the next frame
 };
 
 // The command events among the requests, by name.

@@ -1,6 +1,7 @@
 #include "host/app/ui/sculptor_ui.h"
 
 #include <imgui.h>
+#include <imgui_internal.h>
 
 #include "host/app/ui/ui_parts.h"
 
@@ -28,8 +29,27 @@ void draw_sculptor_ui(const UiInputs& inputs, UiState& state, UiRequests& reques
   if (status_seen && !requests.events.empty()) clear_status(state);
 }
 
-bool ui_wants_mouse() {
-  return ImGui::GetIO().WantCaptureMouse;
+bool ui_takes_mouse_at(glm::dvec2 position) {
+  const ImGuiContext& context = *GImGui;
+  if (!context.OpenPopupStack.empty()) return true;
+  const ImGuiIO& io = context.IO;
+  for (size_t button = 0; button < IM_ARRAYSIZE(io.MouseDown); ++button)
+    if (io.MouseDown[button] && io.MouseDownOwned[button]) return true;
+  // ImGui's own hover test, at this position rather than where the pointer was at the last
+  // frame: a press that arrives with the pointer, in the same poll, must not reach the view.
+  const ImVec2 point(static_cast<float>(position.x), static_cast<float>(position.y));
+  constexpr ImGuiWindowFlags kFixedSize =
+      ImGuiWindowFlags_ChildWindow | ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoResize;
+  for (const ImGuiWindow* window : context.Windows) {
+    if (!window->Active || window->Hidden || (window->Flags & ImGuiWindowFlags_NoMouseInputs))
+      continue;
+    // A resizable window is grabbed a little outside its edges too.
+    const bool resizable = (window->Flags & kFixedSize) == 0 && io.ConfigWindowsResizeFromEdges;
+    ImRect bounds = window->OuterRectClipped;
+    bounds.Expand(resizable ? context.WindowsHoverPadding : context.Style.TouchExtraPadding);
+    if (bounds.Contains(point)) return true;
+  }
+  return false;
 }
 
 bool ui_wants_keyboard() {

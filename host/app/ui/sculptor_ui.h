@@ -41,7 +41,7 @@ struct FrameStats {
 
 // Settings that belong to the program, not to the document.
 struct UiState {
-  RenderSettings render;  // its colours only: the view settings are the session's (cmd view)
+  RenderColours colours;  // the view settings are the session's (cmd view)
   bool show_help = false;
   bool show_stats = false;
   bool show_device_panel = true;
@@ -72,19 +72,29 @@ struct UiRequests {
   bool quit = false;
 };
 
+// A key pressed since the last frame, with the modifiers held as it went down.
+struct KeyPress {
+  int key = 0;            // GLFW_KEY_*
+  uint8_t modifiers = 0;  // sculpt::kCtrl, kShift, kAlt
+};
+
 struct UiInputs {
   const sculpt::Session& session;
   const DeviceStatus& device;
   const FrameStats& stats;
-  bool recording = false;  // a session log is being written
+  bool recording = false;           // a session log is being written
+  std::vector<KeyPress> keys = {};  // in the order they were pressed, for the shortcuts
 };
 
 /// Draws the whole interface for this frame (between ImGui::NewFrame and ImGui::Render) and
 /// collects what the user asked for, including keyboard shortcuts not consumed by a widget.
 void draw_sculptor_ui(const UiInputs& inputs, UiState& state, UiRequests& requests);
 
-/// Whether ImGui wants the mouse (or keyboard) this frame, so the 3D view must not get it.
-bool ui_wants_mouse();
+/// Whether the interface takes the mouse at a window position (pixels from the top-left), with
+/// its windows where the last frame drew them: one is there, a popup is open (a click outside
+/// closes it) or a drag that began on it goes on. The 3D view must not get it then.
+bool ui_takes_mouse_at(glm::dvec2 position);
+/// Whether a widget has the keyboard (a text field), so no shortcut may fire.
 bool ui_wants_keyboard();
 
 }  // namespace ballmouse::app

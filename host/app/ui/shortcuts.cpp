@@ -32,12 +32,6 @@ void cycle_falloff(const sculpt::Session& session, UiRequests& requests, int ste
   send_command(requests, "falloff", {{"falloff", std::string(sculpt::falloff_name(all[next]))}});
 }
 
-// Modifier bits held now, as the session log spells them.
-uint8_t held_modifiers(const ImGuiIO& io) {
-  return static_cast<uint8_t>((io.KeyCtrl ? kCtrl : 0) | (io.KeyShift ? kShift : 0) |
-                              (io.KeyAlt ? kAlt : 0));
-}
-
 }  // namespace
 
 const std::vector<Shortcut>& shortcuts() {
@@ -109,10 +103,12 @@ const std::vector<Shortcut>& shortcuts() {
 void handle_shortcuts(const UiInputs& inputs, UiState& state, UiRequests& requests) {
   const ImGuiIO& io = ImGui::GetIO();
   if (io.WantCaptureKeyboard) return;
-  const uint8_t modifiers = held_modifiers(io);
-  for (const Shortcut& shortcut : shortcuts())
-    if (shortcut.modifiers == modifiers && ImGui::IsKeyPressed(shortcut.key, false))
-      shortcut.run(inputs, state, requests);
+  // Each press with the modifiers it came with: ImGui's key state of this frame misses a chord
+  // typed within one frame (Ctrl down, A down and up, Ctrl up).
+  for (const KeyPress& press : inputs.keys)
+    for (const Shortcut& shortcut : shortcuts())
+      if (shortcut.key == press.key && shortcut.modifiers == press.modifiers)
+        shortcut.run(inputs, state, requests);
   // '?' is a character, not a key: where it sits depends on the keyboard layout.
   if (std::find(io.InputQueueCharacters.begin(), io.InputQueueCharacters.end(), ImWchar('?')) !=
       io.InputQueueCharacters.end())

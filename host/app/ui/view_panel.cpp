@@ -40,7 +40,7 @@ void view_toggle(UiRequests& requests, const char* label, bool value, const char
   if (ImGui::Checkbox(label, &value)) send_command(requests, "view", {{key, value}});
 }
 
-void draw_render_settings(const sculpt::ViewSettings& view, RenderSettings& render,
+void draw_render_settings(const sculpt::ViewSettings& view, RenderColours& colours,
                           UiRequests& requests) {
   ImGui::TextUnformatted("Shading");
   ImGui::SameLine();
@@ -58,7 +58,7 @@ void draw_render_settings(const sculpt::ViewSettings& view, RenderSettings& rend
   view_toggle(requests, "Deformation", view.show_deformation, "deformation");
   ImGui::SameLine();
   view_toggle(requests, "Pivot", view.show_pivot, "pivot");
-  ImGui::ColorEdit3("Background", &render.background.x, ImGuiColorEditFlags_NoInputs);
+  ImGui::ColorEdit3("Background", &colours.background.x, ImGuiColorEditFlags_NoInputs);
 }
 
 void draw_stereo(const sculpt::ViewSettings& view, UiRequests& requests) {
@@ -83,7 +83,7 @@ void draw_stereo(const sculpt::ViewSettings& view, UiRequests& requests) {
 void draw_view_panel(const UiInputs& inputs, UiState& state, UiRequests& requests) {
   if (begin_panel("View", PanelEdge::right, 350.0f)) {
     draw_projection(inputs.session, requests);
-    draw_render_settings(inputs.session.view(), state.render, requests);
+    draw_render_settings(inputs.session.view(), state.colours, requests);
     draw_stereo(inputs.session.view(), requests);
   }
   ImGui::End();
