@@ -27,14 +27,16 @@ def select_none():
     return [event for event in sculptor.events("cmd") if event["name"] == "select-none"]
 
 
-for round_number in range(1, ROUNDS + 1):
-    xdotool("key", "--delay", "0", "ctrl+a")
-    check(wait_until(lambda: len(select_all()) >= round_number, timeout=10),
-          f"ctrl+a number {round_number} was lost")
-    xdotool("key", "--delay", "0", "alt+a")
-    check(wait_until(lambda: len(select_none()) >= round_number, timeout=10),
-          f"alt+a number {round_number} was lost")
+def type_the_chords():
+    """ROUNDS of ctrl+a and alt+a, each waited for, up to the first that was lost."""
+    for round_number in range(1, ROUNDS + 1):
+        for chord, done in (("ctrl+a", select_all), ("alt+a", select_none)):
+            xdotool("key", "--delay", "0", chord)
+            if not wait_until(lambda: len(done()) >= round_number, timeout=10):
+                return
 
+
+type_the_chords()
 check(len(select_all()) == ROUNDS and len(select_none()) == ROUNDS,
       f"{ROUNDS} of each gave {len(select_all())} select-all, {len(select_none())} select-none")
 # The letter alone is no chord: it selects nothing.

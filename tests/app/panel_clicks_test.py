@@ -34,26 +34,32 @@ def wireframe_toggles():
             if event["name"] == "view" and "wireframe" in event]
 
 
-checkbox_clicks = 0
-for round_number in range(ROUNDS):
-    for target in (WIREFRAME_CHECKBOX, TOOLS_TITLE, FILE_MENU):
-        # Arriving: from the view straight onto the panel, pressing as the pointer gets there.
-        sculptor.move(*VIEW)
-        time.sleep(0.05)
-        sculptor.click(*target)
-        # Sitting still: the pointer rests on the panel a while before the click (longer than a
-        # double click, which would fold the panel).
-        time.sleep(0.5)
-        xdotool("click", 1)
-        if target == WIREFRAME_CHECKBOX:
-            checkbox_clicks += 2
-            expected = checkbox_clicks
-            check(wait_until(lambda: len(wireframe_toggles()) >= expected),
-                  f"round {round_number}: the checkbox got {len(wireframe_toggles())} of "
-                  f"{expected} clicks")
-        # The menu opened by one click is closed by the other; let the frames settle.
-        time.sleep(0.1)
+def click_twice(target):
+    """Arriving: from the view straight onto the panel, pressing as the pointer gets there; then
+    sitting still: the pointer rests there a while (longer than a double click, which would
+    fold the panel) before the second click."""
+    sculptor.move(*VIEW)
+    time.sleep(0.05)
+    sculptor.click(*target)
+    time.sleep(0.5)
+    xdotool("click", 1)
+    time.sleep(0.1)  # the menu opened by one click is closed by the other
 
+
+def click_the_panels():
+    """ROUNDS rounds over the targets; the checkbox clicks made, up to the first it missed."""
+    clicks = 0
+    for _ in range(ROUNDS):
+        for target in (WIREFRAME_CHECKBOX, TOOLS_TITLE, FILE_MENU):
+            click_twice(target)
+            if target == WIREFRAME_CHECKBOX:
+                clicks += 2
+                if not wait_until(lambda: len(wireframe_toggles()) >= clicks, timeout=10):
+                    return clicks
+    return clicks
+
+
+checkbox_clicks = click_the_panels()
 presses = sculptor.events("press")
 check(not presses, f"{len(presses)} clicks on the panels reached the create tool")
 check(len(wireframe_toggles()) == checkbox_clicks,

@@ -6,7 +6,7 @@ import signal
 import subprocess
 
 from emulated_device import log_events
-from x_input import find_window, xdotool
+from x_input import find_window, wait_for_display, xdotool
 
 
 class SculptorWindow:
@@ -20,6 +20,7 @@ class SculptorWindow:
         env.update(HOME=str(work / "home"), XDG_CONFIG_HOME=str(work / "config"),
                    XDG_STATE_HOME=str(state))
         self.log = work / "session.jsonl"
+        wait_for_display()
         self.process = subprocess.Popen([program, "--no-device", "--out", str(self.log),
                                          "--size", size], stdout=subprocess.DEVNULL,
                                         stderr=subprocess.PIPE, env=env, text=True)

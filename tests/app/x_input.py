@@ -12,6 +12,15 @@ def xdotool(*arguments):
     return result.stdout.strip()
 
 
+def wait_for_display(timeout=60):
+    """Waits until the X server answers (xvfb-run may start the test before Xvfb is ready)."""
+    def answers():
+        return subprocess.run(["xdotool", "getdisplaygeometry"], capture_output=True,
+                              timeout=30).returncode == 0
+    if not wait_until(answers, timeout, step=0.2):
+        raise TimeoutError(f"the X server did not answer in {timeout} s")
+
+
 def find_window(name, timeout=60):
     """The id of the window called name, once it is mapped (the program may still be starting)."""
     deadline = time.monotonic() + timeout
