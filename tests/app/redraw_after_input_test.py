@@ -13,6 +13,7 @@ from x_input import Screen, wait_until  # noqa: E402
 
 # Window points at 1280x720 (the window sits at the screen's origin), in the first places.
 HELP_CLOSE = (1008, 63)               # the help's close button
+HELP_TITLE = (600, 63), (41, 74, 122)  # a point of the help's title bar, in its colour
 HELP_TEXT = (300, 180, 900, 400)      # inside the help, over its text and the object behind
 TOOLS_FOLD = (19, 36)                 # the Tools panel's arrow
 TOOLS_CONTENTS = (20, 60, 340, 520)   # the Tools panel below its title
@@ -40,6 +41,8 @@ def settled():
 
 
 # The help comes up at the first start; the frames it takes to settle pass before the click.
+check(wait_until(lambda: Screen().pixel(*HELP_TITLE[0]) == HELP_TITLE[1], timeout=30),
+      "the first-run help did not come up")
 check(wait_until(settled, timeout=30), "the window never settled")
 shows_change(HELP_CLOSE, HELP_TEXT, "closing the help")
 shows_change(TOOLS_FOLD, TOOLS_CONTENTS, "folding the Tools panel")

@@ -10,26 +10,29 @@ from x_input import find_window, wait_for_display, xdotool
 
 
 class SculptorWindow:
-    def __init__(self, program, work, size="1280x720", first_run=False):
+    SIZE = "1280x720"  # the window the tests' points are measured in, at the screen's origin
+
+    def __init__(self, program, work, first_run=False):
         shutil.rmtree(work, ignore_errors=True)
         state = work / "state"
         (state / "ballmouse").mkdir(parents=True)
         if not first_run:
             (state / "ballmouse" / "help-shown").write_text("shown\n")
-        env = {key: os.environ[key] for key in ("PATH", "DISPLAY", "XAUTHORITY") if key in os.environ}
+        env = {key: os.environ[key] for key in ("PATH", "DISPLAY", "XAUTHORITY")
+               if key in os.environ}
         env.update(HOME=str(work / "home"), XDG_CONFIG_HOME=str(work / "config"),
                    XDG_STATE_HOME=str(state))
         self.log = work / "session.jsonl"
         wait_for_display()
         self.process = subprocess.Popen([program, "--no-device", "--out", str(self.log),
-                                         "--size", size], stdout=subprocess.DEVNULL,
+                                         "--size", self.SIZE], stdout=subprocess.DEVNULL,
                                         stderr=subprocess.PIPE, env=env, text=True)
         try:
             self.window = find_window("ballmouse-sculpt")
         except TimeoutError:
             running, errors = self.stop()
             raise RuntimeError(f"no sculptor window (running: {running}): {errors}") from None
-        # Keys go to the window under the pointer's focus: give it the focus, as a click would.
+        # xdotool's keys go to the window with the keyboard focus, which no window manager gives.
         xdotool("windowfocus", "--sync", self.window)
 
     def move(self, x, y):
