@@ -14,7 +14,9 @@ packages=(
   # tests and benchmarks
   libgtest-dev libbenchmark-dev spacenavd libspnav-dev
   git  # docs.citations reads the tracked files
-  xvfb xauth mesa-utils xdotool
+  xvfb xauth mesa-utils
+  # the window tests' hands and eyes: xdotool drives the pointer and keys, xwd captures the screen
+  xdotool x11-apps
   # the man pages, completion, install and .deb tests (cpack's shlibdeps needs file and dpkg-dev)
   man-db bash-completion desktop-file-utils file dpkg-dev lintian
   # the Linux USB/HID test: a Debian kernel booted under QEMU (the kernel itself is fetched
