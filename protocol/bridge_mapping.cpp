@@ -1,18 +1,12 @@
 #include "bridge_mapping.h"
 
 #include "axis_map.h"
+#include "personality_profile.h"
 
 namespace ballmouse {
 namespace {
 
 constexpr int kFirstRotationAxis = 3;
-
-// docs/bridge.md §4.3: keys 1-4, Esc, Ctrl, Alt, Shift, Menu, Fit, Top, Right, Front, Roll, Rotate
-// lock.
-constexpr uint8_t kSpaceMouseProUsageOfSerialButton[] = {13, 14, 15, 16, 23, 26, 24, 25,
-                                                         1,  2,  3,  5,  6,  9,  27};
-constexpr int kSpaceMouseProMappedButtons =
-    sizeof(kSpaceMouseProUsageOfSerialButton) / sizeof(kSpaceMouseProUsageOfSerialButton[0]);
 
 constexpr uint16_t kPickButtonBit = 1 << 7;    // serial button 8 (docs/protocols.md §6)
 constexpr uint16_t kRightButtonBit = 1 << 10;  // serial button 11, 3003 Right
@@ -87,25 +81,34 @@ void map_motion(const BridgeSettings& settings, Family family, const int16_t can
   if (settings.dominant_axis) keep_dominant_axis(hid_axes);
 }
 
-uint32_t map_buttons(Personality personality, Model model, uint16_t serial_mask) {
+uint32_t map_buttons(const PersonalityProfile& profile, Model model, uint16_t serial_mask) {
   const bool right_sets_pick = model == Model::sb3003 || model == Model::sb3003c;
   if (right_sets_pick && (serial_mask & kRightButtonBit) != 0) {
     serial_mask = static_cast<uint16_t>(serial_mask & ~kPickButtonBit);
   }
-  if (personality == Personality::generic) return serial_mask;
+  if (profile.usage_of_serial_button == nullptr) return serial_mask;
 
   uint32_t usages = 0;
-  for (int k = 0; k < kSpaceMouseProMappedButtons; ++k) {
+  for (uint8_t k = 0; k < profile.mapped_serial_buttons; ++k) {
     if ((serial_mask >> k & 1) != 0) {
-      usages |= uint32_t{1} << (kSpaceMouseProUsageOfSerialButton[k] - 1);
+      usages |= uint32_t{1} << (flash_byte(&profile.usage_of_serial_button[k]) - 1);
     }
   }
   return usages;
 }
 
+uint32_t map_buttons(Personality personality, Model model, uint16_t serial_mask) {
+  return map_buttons(personality_profile(personality), model, serial_mask);
+}
+
+size_t map_button_report(const PersonalityProfile& profile, Model model, uint16_t serial_mask,
+                         uint8_t report[kMaxInputReportLength]) {
+  return encode_button_report(profile, map_buttons(profile, model, serial_mask), report);
+}
+
 size_t map_button_report(Personality personality, Model model, uint16_t serial_mask,
                          uint8_t report[kMaxInputReportLength]) {
-  return encode_button_report(personality, map_buttons(personality, model, serial_mask), report);
+  return map_button_report(personality_profile(personality), model, serial_mask, report);
 }
 
 void apply_keep_alive(int16_t hid_axes[kAxisCount]) {

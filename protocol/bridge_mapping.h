@@ -54,7 +54,7 @@ void map_motion(const BridgeSettings& settings, Family family, const int16_t can
                 int16_t hid_axes[kAxisCount]);
 
 // The Button usages (bit n - 1 = usage n) for a decoder's button mask (bit k - 1 = serial
-// button k, docs/protocols.md §6):
+// button k, docs/protocols.md §6), through the personality's button map (personality_profile.h):
 //  - spacemouse-pro: serial button k becomes the k-th of the SpaceMouse Pro usages 13, 14, 15,
 //    16, 23, 26, 24, 25, 1, 2, 3, 5, 6, 9, 27 (docs/bridge.md §4.3); serial button 16 has none;
 //  - generic: serial button k becomes usage k.
@@ -62,9 +62,12 @@ void map_motion(const BridgeSettings& settings, Family family, const int16_t can
 // Right is pressed and one press gives one HID button (docs/bridge.md §4.3). The decoders report
 // both bits; this map is where the bridge merges them.
 uint32_t map_buttons(Personality personality, Model model, uint16_t serial_mask);
+uint32_t map_buttons(const PersonalityProfile& profile, Model model, uint16_t serial_mask);
 
 // Report 3 for a decoder's button mask: encode_button_report of map_buttons. Returns the length.
 size_t map_button_report(Personality personality, Model model, uint16_t serial_mask,
+                         uint8_t report[kMaxInputReportLength]);
+size_t map_button_report(const PersonalityProfile& profile, Model model, uint16_t serial_mask,
                          uint8_t report[kMaxInputReportLength]);
 
 // The keep-alive change of docs/bridge.md §5, for every other report while the cap is off-centre:

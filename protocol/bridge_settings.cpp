@@ -1,5 +1,7 @@
 #include "bridge_settings.h"
 
+#include "personality_profile.h"
+
 namespace ballmouse {
 namespace {
 
@@ -35,6 +37,11 @@ bool decode_flag(uint8_t byte, bool* flag) {
   return true;
 }
 
+bool known_personality(Personality personality) {
+  PersonalityProfile profile;
+  return find_personality(kPersonalityTable, personality, &profile);
+}
+
 }  // namespace
 
 uint16_t crc16_ccitt_false(const uint8_t* bytes, size_t length) {
@@ -50,10 +57,7 @@ uint16_t crc16_ccitt_false(const uint8_t* bytes, size_t length) {
 }
 
 SettingsError validate_bridge_settings(const BridgeSettings& settings) {
-  if (settings.personality != Personality::spacemouse_pro &&
-      settings.personality != Personality::generic) {
-    return SettingsError::bad_personality;
-  }
+  if (!known_personality(settings.personality)) return SettingsError::bad_personality;
   if (settings.pro_usb_id != ProUsbId::pro_wireless_256f_c631 &&
       settings.pro_usb_id != ProUsbId::pro_wired_046d_c62b) {
     return SettingsError::bad_usb_id;
@@ -109,10 +113,8 @@ SettingsError decode_bridge_settings(const uint8_t* record, size_t length,
   }
 
   BridgeSettings decoded{};
-  if (record[kPersonalityOffset] > static_cast<uint8_t>(Personality::generic)) {
-    return SettingsError::bad_personality;
-  }
   decoded.personality = static_cast<Personality>(record[kPersonalityOffset]);
+  if (!known_personality(decoded.personality)) return SettingsError::bad_personality;
   if (record[kProUsbIdOffset] > static_cast<uint8_t>(ProUsbId::pro_wired_046d_c62b)) {
     return SettingsError::bad_usb_id;
   }
@@ -139,9 +141,8 @@ SettingsError decode_bridge_settings(const uint8_t* record, size_t length,
 }
 
 UsbId bridge_usb_id(const BridgeSettings& settings) {
-  if (settings.personality == Personality::generic) return UsbId{0x1209, 0x0001};
-  if (settings.pro_usb_id == ProUsbId::pro_wired_046d_c62b) return UsbId{0x046D, 0xC62B};
-  return UsbId{0x256F, 0xC631};
+  return personality_identity(personality_profile(settings.personality), settings.pro_usb_id)
+      .usb_id;
 }
 
 const char* settings_error_name(SettingsError error) {

@@ -47,6 +47,7 @@ enum class ProUsbId : uint8_t {
   pro_wireless_256f_c631,  // SpaceMouse Pro Wireless, cabled: the default
   pro_wired_046d_c62b,     // SpaceMouse Pro, wired: the ID the jfedor2 adapters use
 };
+constexpr uint8_t kProUsbIdCount = 2;
 
 struct UsbId {
   uint16_t vendor;
@@ -115,7 +116,7 @@ SettingsError encode_bridge_settings(const BridgeSettings& settings,
 SettingsError decode_bridge_settings(const uint8_t* record, size_t length,
                                      BridgeSettings* settings);
 
-// The VID:PID the personality and Pro USB ID select; generic is the pid.codes test ID 1209:0001.
+// The VID:PID the personality and Pro USB ID select (personality_profile.h).
 UsbId bridge_usb_id(const BridgeSettings& settings);
 
 const char* settings_error_name(SettingsError error);

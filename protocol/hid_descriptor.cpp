@@ -1,6 +1,7 @@
 #include "hid_descriptor.h"
 
 #include "bridge_settings.h"
+#include "personality_profile.h"
 
 namespace ballmouse {
 namespace {
@@ -216,11 +217,6 @@ struct ExponentNibble {
   HID_END_COLLECTION
 // clang-format on
 
-// Payload lengths of the SpaceMouse Pro's vendor features (docs/hid-devices.md §2.5).
-constexpr size_t kOneByteFeature = 1;
-constexpr size_t kFourByteFeature = 4;
-constexpr size_t kSevenByteFeature = 7;
-
 }  // namespace
 
 constexpr uint8_t kSpaceMouseProReportDescriptor[] BALLMOUSE_FLASH = {
@@ -326,25 +322,23 @@ static_assert(sizeof(kGenericReportDescriptor) == kGenericReportDescriptorLength
               "update kGenericReportDescriptorLength");
 
 const uint8_t* hid_report_descriptor(Personality personality, size_t* length) {
-  if (personality == Personality::generic) {
-    *length = sizeof(kGenericReportDescriptor);
-    return kGenericReportDescriptor;
+  const PersonalityProfile profile = personality_profile(personality);
+  *length = profile.report_descriptor_length;
+  return profile.report_descriptor;
+}
+
+size_t feature_report_length(const PersonalityProfile& profile, uint8_t report_id) {
+  if (report_id == kSettingsReportId) return kBridgeSettingsLength;
+  for (uint8_t i = 0; i < profile.vendor_feature_count; ++i) {
+    FeatureReportRange range;
+    flash_copy(&range, &profile.vendor_features[i], sizeof range);
+    if (report_id >= range.first_id && report_id <= range.last_id) return range.length;
   }
-  *length = sizeof(kSpaceMouseProReportDescriptor);
-  return kSpaceMouseProReportDescriptor;
+  return 0;
 }
 
 size_t feature_report_length(Personality personality, uint8_t report_id) {
-  if (report_id == kSettingsReportId) return kBridgeSettingsLength;
-  if (personality == Personality::generic) return 0;
-  // Comparisons rather than a switch, which the AVR build would turn into a table in RAM.
-  if (report_id >= 0x08 && report_id <= 0x0A) return kSevenByteFeature;
-  if (report_id == 0x14) return kFourByteFeature;
-  if ((report_id >= 0x05 && report_id <= 0x07) || report_id == 0x0B || report_id == 0x13 ||
-      report_id == 0x15) {
-    return kOneByteFeature;
-  }
-  return 0;
+  return feature_report_length(personality_profile(personality), report_id);
 }
 
 }  // namespace ballmouse

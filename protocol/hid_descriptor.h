@@ -24,16 +24,10 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "flash.h"
 #include "hid_reports.h"
 
-// On the AVR the descriptors live in flash, not in the MCU's 2.5 KiB of RAM: there the pointers
-// below are program-memory addresses, to be read with LPM (avr-libc's pgm_read_byte). Elsewhere
-// they are ordinary constant arrays.
-#if defined(__AVR__)
-#define BALLMOUSE_FLASH __attribute__((__progmem__))
-#else
-#define BALLMOUSE_FLASH
-#endif
+// The descriptors live in flash (flash.h).
 
 namespace ballmouse {
 
@@ -48,12 +42,19 @@ constexpr size_t kGenericReportDescriptorLength = 128;
 extern const uint8_t kSpaceMouseProReportDescriptor[] BALLMOUSE_FLASH;
 extern const uint8_t kGenericReportDescriptor[] BALLMOUSE_FLASH;
 
-// The descriptor of a personality; *length receives its length in bytes.
+// Payload lengths of the 3Dconnexion vendor feature reports (docs/hid-devices.md §2.5).
+constexpr uint8_t kOneByteFeature = 1;
+constexpr uint8_t kFourByteFeature = 4;
+constexpr uint8_t kSevenByteFeature = 7;
+
+// The descriptor of a personality (its profile's, personality_profile.h); *length receives its
+// length in bytes.
 const uint8_t* hid_report_descriptor(Personality personality, size_t* length);
 
 // Payload length (report ID not counted) of a feature report the personality's descriptor
-// declares: the settings record, and for spacemouse-pro the 3Dconnexion vendor features. 0 for
-// an ID the descriptor does not declare as a feature.
+// declares: the settings record, and the profile's vendor features (for spacemouse-pro the
+// 3Dconnexion ones). 0 for an ID the descriptor does not declare as a feature.
 size_t feature_report_length(Personality personality, uint8_t report_id);
+size_t feature_report_length(const PersonalityProfile& profile, uint8_t report_id);
 
 }  // namespace ballmouse

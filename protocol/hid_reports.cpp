@@ -1,5 +1,7 @@
 #include "hid_reports.h"
 
+#include "personality_profile.h"
+
 namespace ballmouse {
 namespace {
 
@@ -26,12 +28,11 @@ void encode_axis_report(uint8_t report_id, const int16_t* three_axes, uint8_t* r
 }  // namespace
 
 size_t button_report_length(Personality personality) {
-  return personality == Personality::generic ? kGenericButtonReportLength
-                                             : kSpaceMouseProButtonReportLength;
+  return personality_profile(personality).button_report_length;
 }
 
 uint32_t declared_button_usages(Personality personality) {
-  return personality == Personality::generic ? kGenericButtonUsages : kSpaceMouseProButtonUsages;
+  return personality_profile(personality).button_usages;
 }
 
 void encode_translation_report(const int16_t hid_axes[kAxisCount],
@@ -60,8 +61,13 @@ bool decode_axis_report(const uint8_t* report, size_t length, int16_t hid_axes[k
 
 size_t encode_button_report(Personality personality, uint32_t usages,
                             uint8_t report[kMaxInputReportLength]) {
-  const size_t length = button_report_length(personality);
-  const uint32_t declared = usages & declared_button_usages(personality);
+  return encode_button_report(personality_profile(personality), usages, report);
+}
+
+size_t encode_button_report(const PersonalityProfile& profile, uint32_t usages,
+                            uint8_t report[kMaxInputReportLength]) {
+  const size_t length = profile.button_report_length;
+  const uint32_t declared = usages & profile.button_usages;
   report[0] = kButtonReportId;
   for (size_t i = 1; i < length; ++i) {
     const size_t shift = 8 * (i - 1);
@@ -72,14 +78,19 @@ size_t encode_button_report(Personality personality, uint32_t usages,
 
 bool decode_button_report(Personality personality, const uint8_t* report, size_t length,
                           uint32_t* usages) {
-  const size_t expected = button_report_length(personality);
+  return decode_button_report(personality_profile(personality), report, length, usages);
+}
+
+bool decode_button_report(const PersonalityProfile& profile, const uint8_t* report, size_t length,
+                          uint32_t* usages) {
+  const size_t expected = profile.button_report_length;
   if (length < expected || report[0] != kButtonReportId) return false;
   uint32_t bits = 0;
   // Payload bytes past the fourth hold only padding in both layouts.
   for (size_t i = 1; i < expected && i <= 4; ++i) {
     bits |= static_cast<uint32_t>(report[i]) << (8 * (i - 1));
   }
-  *usages = bits & declared_button_usages(personality);
+  *usages = bits & profile.button_usages;
   return true;
 }
 

@@ -24,9 +24,11 @@
 
 namespace ballmouse {
 
-// The bridge's two USB identities (docs/bridge.md §1). Both keep the same report IDs, axis fields
-// and settings report; they differ in report 3 and in the 3Dconnexion vendor block.
+// The bridge's USB identities (docs/bridge.md §1), one row each in personality_profile.h. All
+// keep the same report IDs, axis fields and settings report; they differ in report 3 and in the
+// vendor feature reports.
 enum class Personality : uint8_t { spacemouse_pro, generic };
+struct PersonalityProfile;
 
 // Order of the six HID axes, in the reports and in every hid_axes[kAxisCount] array.
 enum HidAxis : uint8_t { kHidX, kHidY, kHidZ, kHidRx, kHidRy, kHidRz };
@@ -52,12 +54,12 @@ static_assert(kAxisReportLength <= kMaxInputReportLength &&
                   kSpaceMouseProButtonReportLength <= kMaxInputReportLength,
               "an input report outgrew the interrupt endpoint");
 
-// The Button usages report 3 declares (bit n - 1 = usage n). spacemouse-pro: exactly the
-// SpaceMouse Pro's populated keys (docs/hid-devices.md §2.4); generic: usages 1..16, none of which
-// Linux turns into mouse buttons (docs/hid-devices.md §1.1, docs/bridge.md §2).
+// The Button usages report 3 declares (bit n - 1 = usage n), the rows' button_usages.
 constexpr uint32_t kSpaceMouseProButtonUsages = 0x07C0F137;
 constexpr uint32_t kGenericButtonUsages = 0x0000FFFF;
 
+// Each function taking a Personality reads its row of kPersonalityTable; the one taking a
+// profile reads the row given.
 size_t button_report_length(Personality personality);
 uint32_t declared_button_usages(Personality personality);
 
@@ -76,10 +78,14 @@ bool decode_axis_report(const uint8_t* report, size_t length, int16_t hid_axes[k
 // written: button_report_length(personality).
 size_t encode_button_report(Personality personality, uint32_t usages,
                             uint8_t report[kMaxInputReportLength]);
+size_t encode_button_report(const PersonalityProfile& profile, uint32_t usages,
+                            uint8_t report[kMaxInputReportLength]);
 
 // Report 3 of the personality into a usage mask; padding bits are ignored, as a descriptor-driven
 // host ignores constant fields.
 bool decode_button_report(Personality personality, const uint8_t* report, size_t length,
+                          uint32_t* usages);
+bool decode_button_report(const PersonalityProfile& profile, const uint8_t* report, size_t length,
                           uint32_t* usages);
 
 void encode_led_report(bool led_on, uint8_t report[kLedReportLength]);

@@ -100,7 +100,7 @@ void Bridge::queue_reports(const Event& event) {
     map_motion(settings_, link_.family(), event.axes, hid_axes);
     pacer_.on_motion(hid_axes);
   } else if (event.type == EventType::buttons) {
-    pacer_.on_buttons(map_buttons(usb_descriptors_personality(), link_.model(), event.mask));
+    pacer_.on_buttons(map_buttons(usb_descriptors_profile(), link_.model(), event.mask));
   }
 }
 
@@ -122,8 +122,8 @@ void Bridge::report_task(uint32_t now_ms) {
   now_ms_ = now_ms;
   if (!hid_ready()) return;
   uint8_t report[kMaxInputReportLength];
-  const uint8_t length = pacer_.take_report(settings_, usb_descriptors_personality(),
-                                            repeat_allowed(), now_ms, report);
+  const uint8_t length =
+      pacer_.take_report(settings_, usb_descriptors_profile(), repeat_allowed(), now_ms, report);
   if (length > 0) hid_report_send(report, length);
 }
 
@@ -222,17 +222,17 @@ void Bridge::reenumerate(uint32_t now_ms) {
 
 uint8_t Bridge::get_report(uint8_t report_type, uint8_t report_id, uint8_t* buffer,
                            uint8_t capacity) {
-  const Personality personality = usb_descriptors_personality();
+  const PersonalityProfile& profile = usb_descriptors_profile();
   if (capacity < kMaxInputReportLength) return 0;
   switch (report_type) {
     case kHidInputReport:
-      return pacer_.current_report(report_id, personality, buffer);
+      return pacer_.current_report(report_id, profile, buffer);
     case kHidOutputReport:
       if (report_id != kLedReportId) return 0;
       encode_led_report(host_led_, buffer);
       return kLedReportLength;
     case kHidFeatureReport: {
-      const size_t length = feature_report_length(personality, report_id);
+      const size_t length = feature_report_length(profile, report_id);
       if (length == 0 || length + 1 > capacity) return 0;
       buffer[0] = report_id;
       if (report_id == kSettingsReportId) {
@@ -251,7 +251,7 @@ uint8_t Bridge::get_report(uint8_t report_type, uint8_t report_id, uint8_t* buff
 
 bool Bridge::set_report(uint8_t report_type, uint8_t report_id, const uint8_t* data,
                         uint8_t length) {
-  const Personality personality = usb_descriptors_personality();
+  const PersonalityProfile& profile = usb_descriptors_profile();
   if (length == 0 || data[0] != report_id) return false;
   if (report_type == kHidOutputReport) {
     bool led_on = false;
@@ -264,7 +264,7 @@ bool Bridge::set_report(uint8_t report_type, uint8_t report_id, const uint8_t* d
     return true;
   }
   if (report_type != kHidFeatureReport) return false;
-  const size_t expected = feature_report_length(personality, report_id);
+  const size_t expected = feature_report_length(profile, report_id);
   if (expected == 0 || length != expected + 1) return false;
   if (report_id != kSettingsReportId) return true;  // vendor features: accepted, ignored
   BridgeSettings settings = settings_;

@@ -94,7 +94,7 @@ bool ReportPacer::report_due(const BridgeSettings& settings, bool repeat_allowed
   return due_count_ > 0 || repeat_due(settings, repeat_allowed, now_ms);
 }
 
-uint8_t ReportPacer::take_report(const BridgeSettings& settings, Personality personality,
+uint8_t ReportPacer::take_report(const BridgeSettings& settings, const PersonalityProfile& profile,
                                  bool repeat_allowed, uint32_t now_ms,
                                  uint8_t report[kMaxInputReportLength]) {
   uint8_t report_id;
@@ -105,7 +105,7 @@ uint8_t ReportPacer::take_report(const BridgeSettings& settings, Personality per
       due_[i] = due_[i + 1];
     if (report_id == kButtonReportId) {
       sent_usages_ = usages_;
-      return static_cast<uint8_t>(encode_button_report(personality, usages_, report));
+      return static_cast<uint8_t>(encode_button_report(profile, usages_, report));
     }
   } else {
     if (!repeat_due(settings, repeat_allowed, now_ms)) return 0;
@@ -142,7 +142,7 @@ uint8_t ReportPacer::build_motion_report(uint8_t report_id, bool keep_alive,
   return kAxisReportLength;
 }
 
-uint8_t ReportPacer::current_report(uint8_t report_id, Personality personality,
+uint8_t ReportPacer::current_report(uint8_t report_id, const PersonalityProfile& profile,
                                     uint8_t report[kMaxInputReportLength]) const {
   switch (report_id) {
     case kTranslationReportId:
@@ -152,7 +152,7 @@ uint8_t ReportPacer::current_report(uint8_t report_id, Personality personality,
       encode_rotation_report(axes_, report);
       return kAxisReportLength;
     case kButtonReportId:
-      return static_cast<uint8_t>(encode_button_report(personality, usages_, report));
+      return static_cast<uint8_t>(encode_button_report(profile, usages_, report));
     default:
       return 0;
   }

@@ -20,6 +20,7 @@
 #include "protocol/bridge_settings.h"
 #include "protocol/event.h"
 #include "protocol/hid_reports.h"
+#include "protocol/personality_profile.h"
 
 namespace ballmouse {
 
@@ -42,10 +43,10 @@ class ReportPacer {
   // before the byte after next: the bank is free when a packet's report falls due.
   bool report_due(const BridgeSettings& settings, bool repeat_allowed, uint32_t now_ms) const;
   // The report to put into the bank now (report ID first) and its length, or 0 when none is due.
-  uint8_t take_report(const BridgeSettings& settings, Personality personality, bool repeat_allowed,
-                      uint32_t now_ms, uint8_t report[kMaxInputReportLength]);
+  uint8_t take_report(const BridgeSettings& settings, const PersonalityProfile& profile,
+                      bool repeat_allowed, uint32_t now_ms, uint8_t report[kMaxInputReportLength]);
   // Report 1, 2 or 3 with the current values (GET_REPORT); 0 for another ID.
-  uint8_t current_report(uint8_t report_id, Personality personality,
+  uint8_t current_report(uint8_t report_id, const PersonalityProfile& profile,
                          uint8_t report[kMaxInputReportLength]) const;
 
  private:

@@ -1,25 +1,25 @@
 #include "firmware/usb/hid_device.h"
 
-#include "firmware/usb/usb_descriptors.h"
-
 namespace ballmouse {
 namespace {
 
 struct HidInterface {
   bool open;
+  UsbEndpoint in;     // given by open()
   uint8_t idle_rate;  // SET_IDLE's duration, 4 ms units; stored and read back only
 };
 
 HidInterface hidd;
 
 void hidd_reset() {
-  if (hidd.open) usbd_edpt_close(kHidInEndpoint);
+  if (hidd.open) usbd_edpt_close(hidd.in.address);
   hidd.open = false;
   hidd.idle_rate = 0;  // HID 1.11 7.2.4: 0 (report only on change) for a non-keyboard
 }
 
-bool hidd_open() {
-  USB_ASSERT(usbd_edpt_open_interrupt_in(kHidInEndpoint, kHidInEndpointSize));
+bool hidd_open(const UsbEndpoint& in_endpoint) {
+  USB_ASSERT(usbd_edpt_open_interrupt_in(in_endpoint.address, in_endpoint.size));
+  hidd.in = in_endpoint;
   hidd.open = true;
   hid_configured_cb();
   return true;
@@ -75,21 +75,21 @@ const UsbClassDriver kHidClassDriver = {hidd_reset, hidd_open, hidd_control_requ
                                         hidd_control_complete};
 
 bool hid_active() {
-  return hidd.open && usbd_configured() && !usbd_suspended() && !usbd_edpt_stalled(kHidInEndpoint);
+  return hidd.open && usbd_configured() && !usbd_suspended() && !usbd_edpt_stalled(hidd.in.address);
 }
 
 bool hid_ready() {
-  return hid_active() && usbd_edpt_in_ready(kHidInEndpoint);
+  return hid_active() && usbd_edpt_in_ready(hidd.in.address);
 }
 
 bool hid_report_send(const uint8_t* report, uint8_t length) {
-  if (!hid_ready() || length > kHidInEndpointSize) return false;
-  usbd_edpt_in_send(kHidInEndpoint, report, length);
+  if (!hid_ready() || length > hidd.in.size) return false;
+  usbd_edpt_in_send(hidd.in.address, report, length);
   return true;
 }
 
 void hid_wake_when_ready() {
-  usbd_edpt_wake_on_in_ready(kHidInEndpoint);
+  usbd_edpt_wake_on_in_ready(hidd.in.address);
 }
 
 }  // namespace ballmouse

@@ -3,9 +3,10 @@
 #include <avr/pgmspace.h>
 
 #include "firmware/usb/dcd.h"
+#include "firmware/usb/hid_device.h"
 #include "firmware/usb/usb_types.h"
 #include "firmware/usb/usbd.h"
-#include "protocol/hid_descriptor.h"
+#include "protocol/personality_profile.h"
 
 namespace ballmouse {
 namespace {
@@ -30,27 +31,15 @@ struct __attribute__((packed)) BridgeConfiguration {
 static_assert(sizeof(BridgeConfiguration) == 9 + 9 + 9 + 7, "one interface, HID, one endpoint");
 static_assert(sizeof(BridgeConfiguration) <= kControlBufferSize, "built in the control buffer");
 
-const char kThreeDconnexion[] PROGMEM = "3Dconnexion";
-const char kBallmouse[] PROGMEM = "ballmouse";
-const char kProWirelessProduct[] PROGMEM = "SpaceMouse Pro Wireless";
-const char kProWiredProduct[] PROGMEM = "SpaceMouse Pro";
-const char kGenericProduct[] PROGMEM = "ballmouse bridge (test ID)";
 const char kSerialPrefix[] PROGMEM = "ballmouse-";
 
 struct Identity {
-  Personality personality;
-  ProUsbId pro_usb_id;
-  UsbId usb_id;
+  PersonalityProfile profile;
+  PersonalityIdentity usb;
   uint8_t chip_id[kChipIdLength];
 };
 
 Identity identity;
-
-size_t report_descriptor_length() {
-  size_t length = 0;
-  hid_report_descriptor(identity.personality, &length);
-  return length;
-}
 
 HidDescriptor hid_descriptor() {
   return HidDescriptor{sizeof(HidDescriptor),
@@ -59,7 +48,7 @@ HidDescriptor hid_descriptor() {
                        0,
                        1,
                        kReportDescriptorType,
-                       static_cast<uint16_t>(report_descriptor_length())};
+                       identity.profile.report_descriptor_length};
 }
 
 DeviceDescriptor device_descriptor() {
@@ -70,8 +59,8 @@ DeviceDescriptor device_descriptor() {
                           0,
                           0,
                           kEp0Size,
-                          identity.usb_id.vendor,
-                          identity.usb_id.product,
+                          identity.usb.usb_id.vendor,
+                          identity.usb.usb_id.product,
                           kDeviceVersion,
                           kManufacturerStringIndex,
                           kProductStringIndex,
@@ -144,17 +133,10 @@ bool string_descriptor(uint8_t index, ControlReply* reply) {
       return true;
     }
     case kManufacturerStringIndex:
-      text.append_flash(identity.personality == Personality::generic ? kBallmouse
-                                                                     : kThreeDconnexion);
+      text.append_flash(identity.profile.manufacturer);
       return text.reply(reply);
     case kProductStringIndex:
-      if (identity.personality == Personality::generic) {
-        text.append_flash(kGenericProduct);
-      } else if (identity.pro_usb_id == ProUsbId::pro_wired_046d_c62b) {
-        text.append_flash(kProWiredProduct);
-      } else {
-        text.append_flash(kProWirelessProduct);
-      }
+      text.append_flash(identity.usb.product);
       return text.reply(reply);
     case kSerialStringIndex:
       text.append_flash(kSerialPrefix);
@@ -170,18 +152,22 @@ bool string_descriptor(uint8_t index, ControlReply* reply) {
 
 }  // namespace
 
+const UsbInterface kUsbInterfaces[kInterfaceCount] = {
+    {&kHidClassDriver, {kHidInEndpoint, kHidInEndpointSize}},
+};
+const uint8_t kUsbInterfaceCount = kInterfaceCount;
+
 void usb_descriptors_set_identity(const BridgeSettings& settings) {
-  identity.personality = settings.personality;
-  identity.pro_usb_id = settings.pro_usb_id;
-  identity.usb_id = bridge_usb_id(settings);
+  identity.profile = personality_profile(settings.personality);
+  identity.usb = personality_identity(identity.profile, settings.pro_usb_id);
 }
 
-Personality usb_descriptors_personality() {
-  return identity.personality;
+const PersonalityProfile& usb_descriptors_profile() {
+  return identity.profile;
 }
 
 UsbId usb_descriptors_usb_id() {
-  return identity.usb_id;
+  return identity.usb.usb_id;
 }
 
 void usb_descriptors_set_chip_id(const uint8_t id[kChipIdLength]) {
@@ -201,9 +187,8 @@ bool usbd_descriptor_cb(uint8_t type, uint8_t index, ControlReply* reply) {
     case kHidDescriptorType:
       return reply_with(hid_descriptor(), reply);
     case kReportDescriptorType: {
-      size_t length = 0;
-      const uint8_t* descriptor = hid_report_descriptor(identity.personality, &length);
-      *reply = ControlReply{descriptor, static_cast<uint16_t>(length), Memory::flash};
+      *reply = ControlReply{identity.profile.report_descriptor,
+                            identity.profile.report_descriptor_length, Memory::flash};
       return true;
     }
     default:

@@ -1,13 +1,9 @@
 #include "firmware/usb/usbd.h"
 
-#include "firmware/usb/hid_device.h"
 #include "firmware/usb/usb_descriptors.h"
 
 namespace ballmouse {
 namespace {
-
-// The class driver of each interface, by interface number.
-const UsbClassDriver* const kInterfaceDrivers[kInterfaceCount] = {&kHidClassDriver};
 
 // USB 2.0 9.2.6.4 allows 5 s for a whole control transfer and 500 ms per data packet; a
 // transfer that stops moving for that long is given up, so that the main loop may sleep again.
@@ -65,8 +61,8 @@ bool addressed_or_configured() {
 }
 
 void reset_drivers() {
-  for (const UsbClassDriver* driver : kInterfaceDrivers)
-    driver->reset();
+  for (uint8_t i = 0; i < kUsbInterfaceCount; ++i)
+    kUsbInterfaces[i].driver->reset();
   device.open_in_endpoints = 0;
   device.halted_in_endpoints = 0;
 }
@@ -103,8 +99,8 @@ bool set_configuration(uint8_t value) {
   device.configuration = 0;
   device.state = DeviceState::addressed;
   if (value == 0) return true;
-  for (const UsbClassDriver* driver : kInterfaceDrivers)
-    USB_ASSERT(driver->open());
+  for (uint8_t i = 0; i < kUsbInterfaceCount; ++i)
+    USB_ASSERT(kUsbInterfaces[i].driver->open(kUsbInterfaces[i].in_endpoint));
   device.configuration = value;
   device.state = DeviceState::configured;
   return true;
@@ -144,7 +140,7 @@ bool device_request(const SetupPacket& setup, ControlReply* reply) {
 bool interface_request(const SetupPacket& setup, ControlReply* reply) {
   USB_VERIFY(configured());
   const uint8_t interface = static_cast<uint8_t>(setup.index & 0xFF);
-  USB_VERIFY(interface < kInterfaceCount);
+  USB_VERIFY(interface < kUsbInterfaceCount);
   if (request_kind(setup) == RequestKind::standard) {
     switch (setup.request) {
       case kGetStatus:
@@ -162,7 +158,7 @@ bool interface_request(const SetupPacket& setup, ControlReply* reply) {
         return false;
     }
   }
-  const UsbClassDriver* driver = kInterfaceDrivers[interface];
+  const UsbClassDriver* driver = kUsbInterfaces[interface].driver;
   if (!driver->control_request(setup, reply)) return false;
   device.control.receiver = driver;
   return true;

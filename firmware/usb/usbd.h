@@ -41,12 +41,19 @@ struct ControlReply {
 
 constexpr uint8_t kControlBufferSize = kEp0Size;
 
+// An interrupt IN endpoint of an interface: its address (0x80 | number) and packet size.
+struct UsbEndpoint {
+  uint8_t address;
+  uint8_t size;
+};
+
 // What the core asks of a class driver (one per interface).
 struct UsbClassDriver {
   // Bus reset or deconfiguration: forget the endpoints and any state tied to the host.
   void (*reset)();
-  // SET_CONFIGURATION: open the class's endpoints; false if that failed.
-  bool (*open)();
+  // SET_CONFIGURATION: open the interface's endpoint, the one its descriptors declare; false if
+  // that failed.
+  bool (*open)(const UsbEndpoint& in_endpoint);
   // A request to the class's interface (standard GET_DESCRIPTOR of its class descriptors, or a
   // class request); false to STALL.
   bool (*control_request)(const SetupPacket& setup, ControlReply* reply);
@@ -54,9 +61,18 @@ struct UsbClassDriver {
   bool (*control_complete)(const SetupPacket& setup, const uint8_t* data, uint16_t length);
 };
 
-// The descriptor of the given type and index for GET_DESCRIPTOR; false when there is none.
-// Written by the descriptors file (usb_descriptors.cpp).
+// One interface of the configuration: the class driver that owns it and its endpoint.
+struct UsbInterface {
+  const UsbClassDriver* driver;
+  UsbEndpoint in_endpoint;
+};
+
+// Written by the descriptors file (usb_descriptors.cpp), so that the core names no class:
+// the descriptor of the given type and index for GET_DESCRIPTOR (false when there is none), and
+// the configuration's interfaces by interface number.
 bool usbd_descriptor_cb(uint8_t type, uint8_t index, ControlReply* reply);
+extern const UsbInterface kUsbInterfaces[];
+extern const uint8_t kUsbInterfaceCount;
 
 // Starts the controller and attaches.
 void usbd_init();

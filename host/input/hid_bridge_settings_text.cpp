@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "protocol/personality_profile.h"
+
 namespace ballmouse::input {
 namespace {
 
@@ -43,6 +45,27 @@ bool parse_on_off(std::string_view value, bool& out) {
     return false;
   }
   return true;
+}
+
+bool parse_personality(std::string_view value, Personality& out) {
+  for (std::uint8_t i = 0; i < kPersonalityTable.count; ++i) {
+    const PersonalityProfile profile = personality_row(kPersonalityTable, i);
+    if (value == profile.name) {
+      out = profile.personality;
+      return true;
+    }
+  }
+  return false;
+}
+
+// "spacemouse-pro or generic": the rows' names in table order.
+std::string personality_names() {
+  std::string names;
+  for (std::uint8_t i = 0; i < kPersonalityTable.count; ++i) {
+    if (i != 0) names += i + 1 == kPersonalityTable.count ? " or " : ", ";
+    names += personality_row(kPersonalityTable, i).name;
+  }
+  return names;
 }
 
 bool parse_integer(std::string_view value, long minimum, long maximum, long& out) {
@@ -88,13 +111,7 @@ bool parse_sensitivity(std::string_view value, std::uint16_t& out) {
 bool apply(BridgeSettings& settings, std::string_view key, std::string_view value) {
   long number = 0;
   if (key == "personality") {
-    if (value == "spacemouse-pro") {
-      settings.personality = Personality::spacemouse_pro;
-    } else if (value == "generic") {
-      settings.personality = Personality::generic;
-    } else {
-      return false;
-    }
+    return parse_personality(value, settings.personality);
   } else if (key == "pro-usb-id") {
     if (value == "256f:c631") {
       settings.pro_usb_id = ProUsbId::pro_wireless_256f_c631;
@@ -132,7 +149,7 @@ std::vector<std::pair<std::string, std::string>> format_bridge_settings(
   char usb_id[16];
   std::snprintf(usb_id, sizeof usb_id, "%04x:%04x", pro_id.vendor, pro_id.product);
   return {
-      {"personality", settings.personality == Personality::generic ? "generic" : "spacemouse-pro"},
+      {"personality", personality_profile(settings.personality).name},
       {"pro-usb-id", usb_id},
       {"axes", axes_text(settings.axis_map)},
       {"sensitivity", sensitivity_text(settings.sensitivity)},
@@ -148,7 +165,7 @@ std::vector<std::string_view> bridge_setting_keys() {
 }
 
 std::string bridge_setting_values(std::string_view key) {
-  if (key == "personality") return "spacemouse-pro or generic";
+  if (key == "personality") return personality_names();
   if (key == "pro-usb-id") return "256f:c631 or 046d:c62b";
   if (key == "axes") return "six of x, y, z, rx, ry, rz, comma-separated, each may start with -";
   if (key == "sensitivity") return "a number from 0.0625 to 16";

@@ -3,9 +3,10 @@
 #include <algorithm>
 #include <array>
 #include <cstddef>
+#include <iterator>
 #include <span>
 
-#include "protocol/hid_descriptor.h"
+#include "protocol/personality_profile.h"
 
 namespace ballmouse::input {
 namespace {
@@ -73,24 +74,35 @@ bool contains(const std::array<std::uint16_t, n>& values, std::uint16_t value) {
   return std::find(values.begin(), values.end(), value) != values.end();
 }
 
-// The bridge's own descriptor (protocol/hid_descriptor.h): generic under the pid.codes ID,
-// spacemouse-pro under any other.
-HidLayout bridge_layout(std::uint16_t vendor_id, std::uint16_t product_id) {
-  const Personality personality =
-      vendor_id == kPidCodesVendorId && product_id == kBridgeGenericProductId
-          ? Personality::generic
-          : Personality::spacemouse_pro;
-  std::size_t length = 0;
-  const std::uint8_t* bytes = hid_report_descriptor(personality, &length);
+bool has_usb_id(const PersonalityProfile& profile, std::uint16_t vendor_id,
+                std::uint16_t product_id) {
+  return std::any_of(std::begin(profile.identities), std::end(profile.identities),
+                     [&](const PersonalityIdentity& identity) {
+                       return identity.usb_id.vendor == vendor_id &&
+                              identity.usb_id.product == product_id;
+                     });
+}
+
+}  // namespace
+
+HidLayout bridge_layout(const PersonalityTable& table, std::uint16_t vendor_id,
+                        std::uint16_t product_id) {
+  PersonalityProfile profile = personality_row(table, 0);
+  for (std::uint8_t i = 0; i < table.count; ++i) {
+    const PersonalityProfile row = personality_row(table, i);
+    if (has_usb_id(row, vendor_id, product_id)) {
+      profile = row;
+      break;
+    }
+  }
   HidDescriptor descriptor;
   HidParseError error;
-  parse_hid_descriptor(std::span(bytes, length), descriptor, error);
+  parse_hid_descriptor(std::span(profile.report_descriptor, profile.report_descriptor_length),
+                       descriptor, error);
   HidLayout layout = find_hid_layout(descriptor);
   layout.origin = HidLayoutOrigin::table;
   return layout;
 }
-
-}  // namespace
 
 const HidKnownDevice* find_known_hid_device(std::uint16_t vendor_id, std::uint16_t product_id) {
   for (const HidKnownDevice& device : kKnownDevices) {
@@ -126,7 +138,7 @@ bool is_6dof_vendor_product(std::uint16_t vendor_id, std::uint16_t product_id) {
 }
 
 HidLayout fallback_layout(std::uint16_t vendor_id, std::uint16_t product_id, bool is_bridge) {
-  if (is_bridge) return bridge_layout(vendor_id, product_id);
+  if (is_bridge) return bridge_layout(kPersonalityTable, vendor_id, product_id);
   const HidKnownDevice* known = find_known_hid_device(vendor_id, product_id);
   if (known == nullptr || known->layout == HidTableLayout::unknown) {
     const std::uint32_t buttons =

@@ -8,6 +8,7 @@
 
 #include "hid_layout.h"
 #include "protocol/axis_map.h"
+#include "protocol/personality_profile.h"
 
 namespace ballmouse::input {
 
@@ -46,6 +47,11 @@ bool is_known_non_6dof(std::uint16_t vendor_id, std::uint16_t product_id);
 // step 3): the 046D PIDs of section 3, any 256F PID that is not a known non-6-DOF one, the bridge's
 // generic ID.
 bool is_6dof_vendor_product(std::uint16_t vendor_id, std::uint16_t product_id);
+
+// The bridge's layout, parsed from the report descriptor of the table's row whose USB identities
+// hold the VID:PID, or of its first row for any other ID.
+HidLayout bridge_layout(const PersonalityTable& table, std::uint16_t vendor_id,
+                        std::uint16_t product_id);
 
 // The layout to use when a device's descriptor cannot be had (docs/hid-devices.md §6.2): the
 // bridge's own descriptor for a bridge (told by its serial number), the table's entry for a known
