@@ -74,8 +74,8 @@ bool contains(const std::array<std::uint16_t, n>& values, std::uint16_t value) {
   return std::find(values.begin(), values.end(), value) != values.end();
 }
 
-bool has_usb_id(const PersonalityProfile& profile, std::uint16_t vendor_id,
-                std::uint16_t product_id) {
+bool has_usb_id_of(const PersonalityProfile& profile, std::uint16_t vendor_id,
+                   std::uint16_t product_id) {
   return std::any_of(std::begin(profile.identities), std::end(profile.identities),
                      [&](const PersonalityIdentity& identity) {
                        return identity.usb_id.vendor == vendor_id &&
@@ -85,12 +85,20 @@ bool has_usb_id(const PersonalityProfile& profile, std::uint16_t vendor_id,
 
 }  // namespace
 
+bool is_bridge_usb_id(const PersonalityTable& table, std::uint16_t vendor_id,
+                      std::uint16_t product_id) {
+  for (std::uint8_t i = 0; i < table.count; ++i) {
+    if (has_usb_id_of(personality_row(table, i), vendor_id, product_id)) return true;
+  }
+  return false;
+}
+
 HidLayout bridge_layout(const PersonalityTable& table, std::uint16_t vendor_id,
                         std::uint16_t product_id) {
   PersonalityProfile profile = personality_row(table, 0);
   for (std::uint8_t i = 0; i < table.count; ++i) {
     const PersonalityProfile row = personality_row(table, i);
-    if (has_usb_id(row, vendor_id, product_id)) {
+    if (has_usb_id_of(row, vendor_id, product_id)) {
       profile = row;
       break;
     }
@@ -112,13 +120,12 @@ const HidKnownDevice* find_known_hid_device(std::uint16_t vendor_id, std::uint16
 }
 
 bool uses_usb_frame(std::uint16_t vendor_id, std::uint16_t product_id) {
+  if (is_bridge_usb_id(kPersonalityTable, vendor_id, product_id)) return true;
   switch (vendor_id) {
     case k3DconnexionVendorId:
       return true;
     case kLogitechVendorId:
       return contains(kLogitechUsbFrameProducts, product_id);
-    case kPidCodesVendorId:
-      return product_id == kBridgeGenericProductId;
     default:
       return false;
   }

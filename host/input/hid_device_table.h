@@ -33,7 +33,8 @@ struct HidKnownDevice {
 const HidKnownDevice* find_known_hid_device(std::uint16_t vendor_id, std::uint16_t product_id);
 
 // True for exactly the devices of docs/hid-devices.md §2.8 whose HID frame is the 3Dconnexion USB
-// frame: the 046D PIDs spacenavd flips, every 256F PID and the bridge in both personalities.
+// frame: the 046D PIDs spacenavd flips, every 256F PID and the bridge in every personality of
+// kPersonalityTable.
 bool uses_usb_frame(std::uint16_t vendor_id, std::uint16_t product_id);
 
 // kUsbAxisMap for those, kIdentityAxisMap (values passed through) for the rest.
@@ -47,6 +48,10 @@ bool is_known_non_6dof(std::uint16_t vendor_id, std::uint16_t product_id);
 // step 3): the 046D PIDs of section 3, any 256F PID that is not a known non-6-DOF one, the bridge's
 // generic ID.
 bool is_6dof_vendor_product(std::uint16_t vendor_id, std::uint16_t product_id);
+
+// True for a VID:PID of any of the table's rows, under any Pro USB ID.
+bool is_bridge_usb_id(const PersonalityTable& table, std::uint16_t vendor_id,
+                      std::uint16_t product_id);
 
 // The bridge's layout, parsed from the report descriptor of the table's row whose USB identities
 // hold the VID:PID, or of its first row for any other ID.

@@ -129,6 +129,13 @@ TEST_F(PersonalityTableTest, FeatureReportsAreTheThirdRowsPlusTheSettings) {
   EXPECT_EQ(feature_report_length(profile, kSettingsReportId), kBridgeSettingsLength);
 }
 
+TEST_F(PersonalityTableTest, DeviceTableKnowsTheThirdRowsUsbIdAsABridge) {
+  EXPECT_TRUE(is_bridge_usb_id(table(), kThrowawayVendor, kThrowawayProduct));
+  EXPECT_FALSE(is_bridge_usb_id(kPersonalityTable, kThrowawayVendor, kThrowawayProduct));
+  EXPECT_TRUE(is_bridge_usb_id(table(), 0x046D, 0xC62B));
+  EXPECT_FALSE(is_bridge_usb_id(table(), 0x046D, 0xC626));
+}
+
 TEST_F(PersonalityTableTest, DeviceTableParsesTheThirdRowsDescriptorByItsUsbId) {
   const HidLayout layout = bridge_layout(table(), kThrowawayVendor, kThrowawayProduct);
   EXPECT_EQ(layout.origin, HidLayoutOrigin::table);
