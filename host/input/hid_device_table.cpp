@@ -3,9 +3,10 @@
 #include <algorithm>
 #include <array>
 #include <cstddef>
+#include <iterator>
 #include <span>
 
-#include "protocol/hid_descriptor.h"
+#include "protocol/personality_profile.h"
 
 namespace ballmouse::input {
 namespace {
@@ -73,24 +74,43 @@ bool contains(const std::array<std::uint16_t, n>& values, std::uint16_t value) {
   return std::find(values.begin(), values.end(), value) != values.end();
 }
 
-// The bridge's own descriptor (protocol/hid_descriptor.h): generic under the pid.codes ID,
-// spacemouse-pro under any other.
-HidLayout bridge_layout(std::uint16_t vendor_id, std::uint16_t product_id) {
-  const Personality personality =
-      vendor_id == kPidCodesVendorId && product_id == kBridgeGenericProductId
-          ? Personality::generic
-          : Personality::spacemouse_pro;
-  std::size_t length = 0;
-  const std::uint8_t* bytes = hid_report_descriptor(personality, &length);
+bool has_usb_id_of(const PersonalityProfile& profile, std::uint16_t vendor_id,
+                   std::uint16_t product_id) {
+  return std::any_of(std::begin(profile.identities), std::end(profile.identities),
+                     [&](const PersonalityIdentity& identity) {
+                       return identity.usb_id.vendor == vendor_id &&
+                              identity.usb_id.product == product_id;
+                     });
+}
+
+}  // namespace
+
+bool is_bridge_usb_id(const PersonalityTable& table, std::uint16_t vendor_id,
+                      std::uint16_t product_id) {
+  for (std::uint8_t i = 0; i < table.count; ++i) {
+    if (has_usb_id_of(personality_row(table, i), vendor_id, product_id)) return true;
+  }
+  return false;
+}
+
+HidLayout bridge_layout(const PersonalityTable& table, std::uint16_t vendor_id,
+                        std::uint16_t product_id) {
+  PersonalityProfile profile = personality_row(table, 0);
+  for (std::uint8_t i = 0; i < table.count; ++i) {
+    const PersonalityProfile row = personality_row(table, i);
+    if (has_usb_id_of(row, vendor_id, product_id)) {
+      profile = row;
+      break;
+    }
+  }
   HidDescriptor descriptor;
   HidParseError error;
-  parse_hid_descriptor(std::span(bytes, length), descriptor, error);
+  parse_hid_descriptor(std::span(profile.report_descriptor, profile.report_descriptor_length),
+                       descriptor, error);
   HidLayout layout = find_hid_layout(descriptor);
   layout.origin = HidLayoutOrigin::table;
   return layout;
 }
-
-}  // namespace
 
 const HidKnownDevice* find_known_hid_device(std::uint16_t vendor_id, std::uint16_t product_id) {
   for (const HidKnownDevice& device : kKnownDevices) {
@@ -100,13 +120,12 @@ const HidKnownDevice* find_known_hid_device(std::uint16_t vendor_id, std::uint16
 }
 
 bool uses_usb_frame(std::uint16_t vendor_id, std::uint16_t product_id) {
+  if (is_bridge_usb_id(kPersonalityTable, vendor_id, product_id)) return true;
   switch (vendor_id) {
     case k3DconnexionVendorId:
       return true;
     case kLogitechVendorId:
       return contains(kLogitechUsbFrameProducts, product_id);
-    case kPidCodesVendorId:
-      return product_id == kBridgeGenericProductId;
     default:
       return false;
   }
@@ -126,7 +145,7 @@ bool is_6dof_vendor_product(std::uint16_t vendor_id, std::uint16_t product_id) {
 }
 
 HidLayout fallback_layout(std::uint16_t vendor_id, std::uint16_t product_id, bool is_bridge) {
-  if (is_bridge) return bridge_layout(vendor_id, product_id);
+  if (is_bridge) return bridge_layout(kPersonalityTable, vendor_id, product_id);
   const HidKnownDevice* known = find_known_hid_device(vendor_id, product_id);
   if (known == nullptr || known->layout == HidTableLayout::unknown) {
     const std::uint32_t buttons =
