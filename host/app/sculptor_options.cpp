@@ -49,6 +49,11 @@ constexpr const char* kWindowOnly[][2] = {
     {"--no-device", "--no-device"},
 };
 
+// The options that act when a scripted run ends; in an interactive window they would act on the
+// first frame, before the user did anything.
+constexpr const char* kAfterScript[] = {"--save", "--screenshot", "--screenshot-window",
+                                        "--turntable"};
+
 // The options that set how the view is drawn, each the session command it stands for: a
 // choice of spellings, or (no choices) a number, or (flag) the argument set to true.
 struct ViewOption {
@@ -127,6 +132,12 @@ std::string mode_problem(const CLI::App& command, const SculptorOptions& options
     if (!options.replay) return "--headless needs --replay SESSION.jsonl";
     return {};
   }
+  if (!options.scripted())
+    for (const char* name : kAfterScript)
+      if (given(command, name))
+        return std::string(name) +
+               " does nothing in an interactive window: it acts when a replay ends (add --replay, "
+               "--demo or --exit-after-replay; to save your work, use Ctrl+S or the File panel)";
   if (options.open && options.demo)
     return "--open does nothing with --demo: the demo makes its own sphere";
   if (options.restore && (options.replay || options.demo))

@@ -161,6 +161,12 @@ window_cases = [
     (["--restore", "--exit-after-replay"], "--restore with --exit-after-replay needs "
                                            "--recovery-dir"),
 ]
+# What acts when a scripted run ends would act on an interactive window's first frame.
+for option, value in (("--save", saved), ("--screenshot", work / "shot.png"),
+                      ("--screenshot-window", work / "window.png"), ("--turntable", work / "turn")):
+    window_cases.append(([option, value], f"{option} does nothing in an interactive window"))
+    window_cases.append((["--open", mesh, option, value],
+                         f"{option} does nothing in an interactive window"))
 for options, message in window_cases:
     result = run(*options)
     check(result.returncode == 2 and message in result.stderr,
