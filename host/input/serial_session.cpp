@@ -2,69 +2,18 @@
 
 #include <cstdio>
 
-#include "protocol/magellan_commands.h"
-#include "protocol/magellan_wire.h"
 #include "protocol/names.h"
-#include "protocol/spaceball_commands.h"
-#include "protocol/spaceorb_commands.h"
 
 namespace ballmouse::input {
 
 namespace {
 
-// A Spaceball banner is about 100 bytes; anything older than this is no use to the decoder.
-constexpr std::size_t kMaxPhaseBytes = 512;
 constexpr std::chrono::milliseconds kBusyTick{10};
 constexpr std::chrono::milliseconds kIdleTick{100};
 
 std::uint32_t milliseconds(Clock::time_point now) {
   return static_cast<std::uint32_t>(
       std::chrono::duration_cast<std::chrono::milliseconds>(now.time_since_epoch()).count());
-}
-
-bool reached(std::uint32_t now_ms, std::uint32_t deadline_ms) {
-  return static_cast<std::int32_t>(now_ms - deadline_ms) >= 0;
-}
-
-LineSetting line_for(Family family) {
-  switch (family) {
-    case Family::magellan:
-      return LineSetting::magellan_8n2_rtscts;
-    case Family::spaceorb:
-      return LineSetting::spaceorb_8n1_powered;
-    case Family::spaceball:
-    case Family::unknown:
-      break;
-  }
-  return LineSetting::spaceball_8n1_xonxoff;
-}
-
-// Questions every family answers at once and that change nothing on the device.
-std::string keep_alive_query(Family family) {
-  std::uint8_t buffer[8];
-  std::size_t length = 0;
-  switch (family) {
-    case Family::spaceball:
-      length = spaceball_encode_request_buttons(buffer, sizeof buffer);
-      break;
-    case Family::magellan:
-      length = magellan_encode_mode_query(buffer, sizeof buffer);
-      break;
-    case Family::spaceorb:
-      length = spaceorb_encode_info_query(buffer, sizeof buffer);
-      break;
-    case Family::unknown:
-      break;
-  }
-  return std::string(reinterpret_cast<const char*>(buffer), length);
-}
-
-// docs/protocols.md §2.3: the `m` reply's nibble is the mode; ours is translation + rotation.
-bool magellan_left_3d_mode(const Event& echo) {
-  if (echo.header != 'm' || echo.text_length < 1 || !magellan_is_nibble_char(echo.text[0])) {
-    return false;
-  }
-  return magellan_nibble_value(echo.text[0]) != (kMagellanModeTranslation | kMagellanModeRotation);
 }
 
 std::string error_text(const Event& event) {
@@ -121,26 +70,17 @@ SerialSession::SerialSession(std::string port, bool compressed)
     : port_(std::move(port)), compressed_(compressed) {}
 
 void SerialSession::start(Clock::time_point now) {
-  family_ = Family::unknown;
   connected_ = false;
   device_.clear();
-  failed_rounds_ = 0;
   reported_not_found_ = false;
   axes_ = {};
   buttons_ = 0;
-  start_round(milliseconds(now));
-}
-
-void SerialSession::start_round(std::uint32_t now_ms) {
-  state_ = State::probing;
-  phase_bytes_.clear();
-  prober_.start(now_ms);
+  link_.start(compressed_, milliseconds(now));
 }
 
 std::chrono::milliseconds SerialSession::tick() const {
-  if (state_ == State::probing) return kBusyTick;
-  if (state_ == State::streaming && !initializer_.initialised()) return kBusyTick;
-  return kIdleTick;
+  return link_.probing() || link_.state() == SerialLink::State::initialising ? kBusyTick
+                                                                             : kIdleTick;
 }
 
 InputEvent SerialSession::make_event(InputEvent::Kind kind, Clock::time_point now) const {
@@ -151,40 +91,68 @@ InputEvent SerialSession::make_event(InputEvent::Kind kind, Clock::time_point no
   return event;
 }
 
+void SerialSession::identify(const DeviceInfo& info) {
+  info_ = info;
+  device_ = serial_device_label(info_) + " on " + port_;
+}
+
 void SerialSession::receive(std::string_view bytes, Clock::time_point now,
                             std::vector<InputEvent>& events) {
   const std::uint32_t now_ms = milliseconds(now);
   for (const char character : bytes) {
-    const auto byte = static_cast<std::uint8_t>(character);
-    last_byte_ms_ = now_ms;
-    query_sent_ms_.reset();
-    // A device that speaks up while the prober waits to retry has just been plugged in or
-    // switched on: probe it now rather than after the back-off.
-    if (state_ == State::waiting_to_retry) start_round(now_ms);
-    if (state_ == State::probing) {
-      prober_.on_byte(byte, now_ms);
-      phase_bytes_.push_back(character);
-      if (phase_bytes_.size() > kMaxPhaseBytes) phase_bytes_.erase(0, 1);
-    } else {
-      decode(byte, now_ms, now, events);
-    }
+    EventBuffer decoded;
+    link_.on_byte(static_cast<std::uint8_t>(character), now_ms, decoded);
+    // A device that is already streaming is taken by its packets, before update() says so.
+    if (device_.empty() && link_.family() != Family::unknown) identify(link_.device());
+    for (std::uint8_t i = 0; i < decoded.count; ++i)
+      handle(decoded.events[i], now, events);
+    link_.note_events(decoded, now_ms);
   }
 }
 
 void SerialSession::update(Clock::time_point now, std::vector<PortAction>& actions,
                            std::vector<InputEvent>& events) {
   const std::uint32_t now_ms = milliseconds(now);
-  if (state_ == State::waiting_to_retry && reached(now_ms, retry_at_ms_)) start_round(now_ms);
-  if (state_ == State::probing) run_prober(now_ms, actions, events, now);
-  if (state_ != State::streaming) return;
-
-  keep_alive(now_ms, actions, events, now);
-  if (state_ != State::streaming) return;
-  std::uint8_t command[32];
-  while (const std::size_t length = initializer_.next(now_ms, command, sizeof command)) {
-    actions.push_back({PortAction::Kind::send, {}, {reinterpret_cast<char*>(command), length}});
+  for (;;) {
+    const LinkStep step = link_.next(now_ms, true);
+    switch (step.kind) {
+      case LinkStep::Kind::wait:
+        break;
+      case LinkStep::Kind::set_line:
+        actions.push_back({PortAction::Kind::set_line, step.line, {}});
+        continue;
+      case LinkStep::Kind::send:
+        actions.push_back(
+            {PortAction::Kind::send, {}, {reinterpret_cast<const char*>(step.bytes), step.length}});
+        continue;
+      case LinkStep::Kind::found:
+        reported_not_found_ = false;
+        if (device_.empty()) identify(link_.device());
+        continue;
+      case LinkStep::Kind::not_found:
+        if (!reported_not_found_) {
+          reported_not_found_ = true;
+          InputEvent event = make_event(InputEvent::Kind::error, now);
+          event.message =
+              "no Spaceball, Magellan or SpaceOrb answers on " + port_ + "; still trying";
+          events.push_back(std::move(event));
+        }
+        continue;
+      case LinkStep::Kind::reinitialised: {
+        InputEvent reset = make_event(InputEvent::Kind::error, now);
+        reset.message = device_ + " left 3D mode (it reset itself); initialising it again";
+        events.push_back(std::move(reset));
+        continue;
+      }
+      case LinkStep::Kind::gone:
+        lose_device("no answer for " + std::to_string(SerialLink::kGoneAfterMs / 1000) +
+                        " s; searching again",
+                    now, events);
+        continue;
+    }
+    break;
   }
-  if (!connected_ && initializer_.initialised()) {
+  if (!connected_ && link_.state() == SerialLink::State::ready) {
     connected_ = true;
     InputEvent event = make_event(InputEvent::Kind::connected, now);
     event.message = "initialised";
@@ -193,90 +161,8 @@ void SerialSession::update(Clock::time_point now, std::vector<PortAction>& actio
   }
 }
 
-void SerialSession::run_prober(std::uint32_t now_ms, std::vector<PortAction>& actions,
-                               std::vector<InputEvent>& events, Clock::time_point now) {
-  for (;;) {
-    const ProbeStep step = prober_.next(now_ms);
-    switch (step.kind) {
-      case ProbeStep::Kind::wait:
-        return;
-      case ProbeStep::Kind::set_line:
-        actions.push_back({PortAction::Kind::set_line, step.line, {}});
-        phase_bytes_.clear();
-        break;
-      case ProbeStep::Kind::send:
-        actions.push_back(
-            {PortAction::Kind::send, {}, {reinterpret_cast<const char*>(step.bytes), step.length}});
-        break;
-      case ProbeStep::Kind::found:
-        found(step.family, now_ms, actions, events, now);
-        return;
-      case ProbeStep::Kind::not_found:
-        state_ = State::waiting_to_retry;
-        retry_at_ms_ = now_ms + Prober::retry_delay_ms(failed_rounds_);
-        if (failed_rounds_ < 255) ++failed_rounds_;
-        if (!reported_not_found_) {
-          reported_not_found_ = true;
-          InputEvent event = make_event(InputEvent::Kind::error, now);
-          event.message =
-              "no Spaceball, Magellan or SpaceOrb answers on " + port_ + "; still trying";
-          events.push_back(std::move(event));
-        }
-        return;
-    }
-  }
-}
-
-void SerialSession::found(Family family, std::uint32_t now_ms, std::vector<PortAction>& actions,
-                          std::vector<InputEvent>& events, Clock::time_point now) {
-  state_ = State::streaming;
-  family_ = family;
-  actions.push_back({PortAction::Kind::set_line, line_for(family), {}});
-  switch (family) {
-    case Family::magellan:
-      decoder_.emplace<MagellanDecoder>();
-      break;
-    case Family::spaceorb:
-      decoder_.emplace<SpaceOrbDecoder>();
-      break;
-    case Family::spaceball:
-    case Family::unknown:
-      decoder_.emplace<SpaceballDecoder>();
-      break;
-  }
-  // The prober found a Spaceball by its reset banner (sent or unsolicited): the init waits for
-  // the banner's end (docs/protocols.md §1.6).
-  initializer_.start(family, compressed_, family == Family::spaceball, now_ms);
-  info_ = DeviceInfo{family, Model::unknown, Lefty::unknown, {}};
-  device_ = serial_device_label(info_) + " on " + port_;
-  last_byte_ms_ = now_ms;
-  query_sent_ms_.reset();
-  reported_not_found_ = false;
-  failed_rounds_ = 0;
-  // What answered the probe (the banner, the version text) is the device's first packets.
-  const std::string answered = std::move(phase_bytes_);
-  phase_bytes_.clear();
-  for (const char byte : answered) {
-    decode(static_cast<std::uint8_t>(byte), now_ms, now, events);
-  }
-}
-
-void SerialSession::decode(std::uint8_t byte, std::uint32_t now_ms, Clock::time_point now,
+void SerialSession::handle(const Event& event, Clock::time_point now,
                            std::vector<InputEvent>& events) {
-  std::visit(
-      [&](auto& decoder) {
-        EventBuffer decoded;
-        decoder.feed(byte, decoded);
-        for (std::uint8_t i = 0; i < decoded.count; ++i) {
-          handle(decoded.events[i], now_ms, now, events);
-        }
-      },
-      decoder_);
-}
-
-void SerialSession::handle(const Event& event, std::uint32_t now_ms, Clock::time_point now,
-                           std::vector<InputEvent>& events) {
-  initializer_.on_event(event, now_ms);
   // Until the init has rezeroed the device (docs/protocols.md §1.6, §2.7), its values are
   // relative to a stale zero; the init's key query reports the buttons once it is done.
   const bool input = event.type == EventType::motion || event.type == EventType::buttons;
@@ -292,8 +178,8 @@ void SerialSession::handle(const Event& event, std::uint32_t now_ms, Clock::time
       break;
     }
     case EventType::buttons:
-      // Decoders report every key packet (8.1), the keep-alive query's answers included; a
-      // source reports changes.
+      // Decoders report every key packet (8.1), the presence poll's answers included; a source
+      // reports changes.
       if (event.mask != buttons_) {
         buttons_ = event.mask;
         InputEvent buttons = make_event(InputEvent::Kind::buttons, now);
@@ -302,20 +188,17 @@ void SerialSession::handle(const Event& event, std::uint32_t now_ms, Clock::time
       }
       break;
     case EventType::device: {
-      info_ = event.device;
-      std::string device = serial_device_label(info_) + " on " + port_;
-      if (connected_ && device != device_) {
-        device_ = std::move(device);
+      const std::string before = device_;
+      identify(event.device);
+      if (connected_ && device_ != before) {
         InputEvent identified = make_event(InputEvent::Kind::connected, now);
         identified.message = "identified";
         events.push_back(std::move(identified));
       }
-      device_ = std::move(device);
       break;
     }
     case EventType::reset:
-      // The Spaceball initializer restarts by itself on `@1`; a SpaceOrb `R` needs a new start.
-      if (family_ == Family::spaceorb) initializer_.start(family_, compressed_, false, now_ms);
+      // The link initialises the device again (protocol/serial_link.h).
       if (connected_) {
         InputEvent reset = make_event(InputEvent::Kind::error, now);
         reset.message = device_ + " reset itself; initialising it again";
@@ -329,31 +212,8 @@ void SerialSession::handle(const Event& event, std::uint32_t now_ms, Clock::time
       break;
     }
     case EventType::echo:
-      if (family_ == Family::magellan && initializer_.initialised() &&
-          magellan_left_3d_mode(event)) {
-        initializer_.start(family_, compressed_, false, now_ms);
-        InputEvent reset = make_event(InputEvent::Kind::error, now);
-        reset.message = device_ + " left 3D mode (it reset itself); initialising it again";
-        events.push_back(std::move(reset));
-      }
       break;
   }
-}
-
-void SerialSession::keep_alive(std::uint32_t now_ms, std::vector<PortAction>& actions,
-                               std::vector<InputEvent>& events, Clock::time_point now) {
-  if (!initializer_.initialised()) return;
-  if (query_sent_ms_) {
-    if (!reached(now_ms, *query_sent_ms_ + kAnswerMs)) return;
-    lose_device(
-        "no answer for " + std::to_string((kSilenceMs + kAnswerMs) / 1000) + " s; searching again",
-        now, events);
-    start_round(now_ms);
-    return;
-  }
-  if (!reached(now_ms, last_byte_ms_ + kSilenceMs)) return;
-  actions.push_back({PortAction::Kind::send, {}, keep_alive_query(family_)});
-  query_sent_ms_ = now_ms;
 }
 
 void SerialSession::lose_device(const std::string& reason, Clock::time_point now,
@@ -370,15 +230,13 @@ void SerialSession::lose_device(const std::string& reason, Clock::time_point now
   connected_ = false;
   // The loss was the news; probes that find nothing while it stays away are not.
   reported_not_found_ = true;
-  family_ = Family::unknown;
   device_.clear();
-  query_sent_ms_.reset();
 }
 
 void SerialSession::port_lost(const std::string& reason, Clock::time_point now,
                               std::vector<InputEvent>& events) {
   lose_device(reason, now, events);
-  state_ = State::probing;
+  link_.start(compressed_, milliseconds(now));
 }
 
 }  // namespace ballmouse::input

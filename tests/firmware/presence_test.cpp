@@ -98,6 +98,34 @@ TEST_P(PresenceTest, ADeviceAtRestIsNeverResetOrSilenced) {
   EXPECT_NE(streams.buttons[0].usages, 0u);
 }
 
+// docs/protocols.md §8.5: polled once a second after 1 s of silence (a 4000 also gets its mode
+// refresh every 5 s, whose answer counts as a packet), a SpaceOrb never.
+TEST_P(PresenceTest, ADeviceAtRestIsPolledOnceASecondUnlessItSaysItIsThereByItself) {
+  ASSERT_NO_FATAL_FAILURE(start());
+  bridge_.run_for(milliseconds(2000));
+  const Cycles since = bridge_.board().now();
+  bridge_.run_for(kQuietStretch);
+  const std::string sent = bridge_.serial().sent_text(since);
+  std::string poll;
+  switch (family()) {
+    case Family::spaceball:
+      poll = encoded(spaceball_encode_request_buttons);
+      break;
+    case Family::magellan:
+      poll = encoded(magellan_encode_mode_query);
+      break;
+    case Family::spaceorb:
+    case Family::unknown:
+      EXPECT_EQ(sent, "") << "a SpaceOrb says it is there by its own K";
+      return;
+  }
+  std::size_t polls = 0;
+  for (auto at = sent.find(poll); at != std::string::npos; at = sent.find(poll, at + 1))
+    ++polls;
+  EXPECT_GE(polls, 7u) << testing::PrintToString(sent);
+  EXPECT_LE(polls, 10u) << testing::PrintToString(sent);
+}
+
 INSTANTIATE_TEST_SUITE_P(EveryModel, PresenceTest, testing::ValuesIn(kAllModels), model_test_name);
 
 // Devices that announce themselves when they power up (docs/protocols.md §1.5, §3.3).

@@ -216,11 +216,12 @@ TEST(SerialSession, DeviceSwitchedOffIsReportedGoneWithItsButtonReleasedAndFound
   const auto disconnected = bench.of_kind(InputEvent::Kind::disconnected);
   ASSERT_EQ(disconnected.size(), 1u);
   EXPECT_EQ(disconnected[0]->device, "Spaceball 4000FLX on /dev/ttyTEST");
-  EXPECT_EQ(disconnected[0]->message, "no answer for 4 s; searching again");
-  // The last byte was the answer to the press at 6 s: asked at 9 s, given up at 10 s.
+  EXPECT_EQ(disconnected[0]->message, "no answer for 3 s; searching again");
+  // The last packet was the answer to the press at 6 s: polled from 7 s on, gone at 9 s
+  // (docs/protocols.md §8.5).
   const auto gone_at = disconnected[0]->time - at(0);
-  EXPECT_GE(gone_at, std::chrono::seconds(6 + 4));
-  EXPECT_LT(gone_at, std::chrono::milliseconds(6000 + 4000 + 100));
+  EXPECT_GE(gone_at, std::chrono::seconds(6 + 3));
+  EXPECT_LT(gone_at, std::chrono::milliseconds(6000 + 3000 + 100));
   EXPECT_EQ(motion_states(bench.events), (std::vector<Axes>{{0, 0, 0, 0, 700, 0}, {}}));
 }
 
@@ -234,6 +235,49 @@ TEST(SerialSession, QuietDeviceAtRestIsAskedAndStaysConnected) {
   // About every 3 s of silence once initialised: at least four in 20 s.
   EXPECT_GE(count(bench.sent, "k\r"), 1u + 5u) << "the init's own `k`, then the keep-alive's";
 }
+
+// docs/protocols.md §8.5: each family at rest, as the presence rule treats it.
+struct AtRest {
+  const char* model;
+  const char* poll;  // what the device is asked once a second after 1 s of silence
+};
+
+void PrintTo(const AtRest& rest, std::ostream* out) {
+  *out << rest.model;
+}
+
+class DeviceAtRest : public testing::TestWithParam<AtRest> {};
+
+TEST_P(DeviceAtRest, IsPolledOnlyIfItCannotSayItIsThereAndStaysConnected) {
+  Bench bench(GetParam().model, kStill);
+  bench.run_until(10 * kSecond);
+  ASSERT_TRUE(bench.session.connected());
+  const std::size_t polls_before = count(bench.sent, GetParam().poll);
+  bench.run_until(20 * kSecond);
+  EXPECT_EQ(bench.of_kind(InputEvent::Kind::connected).size(), 1u);
+  EXPECT_TRUE(bench.of_kind(InputEvent::Kind::disconnected).empty());
+  const std::size_t polls = count(bench.sent, GetParam().poll) - polls_before;
+  EXPECT_GE(polls, 9u) << "about one a second over 10 s of rest";
+  EXPECT_LE(polls, 11u);
+}
+
+TEST(SerialSession, SpaceOrbAtRestIsNeverAskedAndStaysConnectedByItsOwnK) {
+  Bench bench("spaceorb", kStill);
+  bench.run_until(10 * kSecond);
+  ASSERT_TRUE(bench.session.connected());
+  const std::size_t sent_before = bench.sent.size();
+  bench.run_until(20 * kSecond);
+  EXPECT_EQ(bench.sent.size(), sent_before)
+      << "the SpaceOrb was sent " << testing::PrintToString(bench.sent.substr(sent_before));
+  EXPECT_TRUE(bench.of_kind(InputEvent::Kind::disconnected).empty());
+}
+
+INSTANTIATE_TEST_SUITE_P(Emulator, DeviceAtRest,
+                         testing::Values(AtRest{"3003", "k\r"}, AtRest{"magellan", "mQ\r"}),
+                         [](const testing::TestParamInfo<AtRest>& param) {
+                           std::string model = param.param.model;
+                           return "m" + model;
+                         });
 
 TEST(SerialSession, NothingOnThePortIsReportedOnceAndProbedLessAndLessOften) {
   SerialSession session(kPort, false);

@@ -91,6 +91,7 @@ Board::Board(const std::string& elf_path) {
   mcu_reset_ = avr_->reset;
   avr_->reset = &Board::reset_hook;
   apply_run_settings();
+  fill_sram();
 }
 
 Board::~Board() {
@@ -198,7 +199,24 @@ void Board::power_cycle() {
   harness_reset_ = true;
   avr_reset(avr_);
   harness_reset_ = false;
+  fill_sram();
+}
+
+void Board::fill_sram() {
   std::fill(avr_->data + avr_->ioend + 1, avr_->data + avr_->ramend + 1, kPowerUpSramPattern);
+}
+
+std::size_t Board::stack_high_water() const {
+  // The C runtime writes every byte of .data and .bss, so the first long run of the pattern
+  // above the I/O registers is the free gap, and the first written byte above it is the deepest
+  // the stack has gone (a frame's unwritten locals still hold the pattern, the gap's end not).
+  constexpr std::size_t kGapRun = 32;
+  std::size_t address = avr_->ioend + 1;
+  for (std::size_t run = 0; address <= avr_->ramend && run < kGapRun; ++address)
+    run = avr_->data[address] == kPowerUpSramPattern ? run + 1 : 0;
+  while (address <= avr_->ramend && avr_->data[address] == kPowerUpSramPattern)
+    ++address;
+  return avr_->ramend + 1 - address;
 }
 
 // avr_reset() has already dropped every cycle timer when it calls the core's reset.

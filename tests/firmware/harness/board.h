@@ -83,6 +83,9 @@ class Board {
   // flash keep their content, SRAM is filled with a pattern (it would hold noise on silicon).
   // Only from the test's own code, never from a scheduled action.
   void power_cycle();
+  // The most stack the firmware has used since power-up: from RAMEND down to the lowest byte
+  // written below the free gap between the static data and the stack.
+  std::size_t stack_high_water() const;
   // Resets the chip went through that the harness did not ask for: the watchdog's.
   int unexpected_resets() const { return unexpected_resets_; }
   // Called after every reset (the harness's own and the watchdog's), before the firmware runs.
@@ -129,6 +132,8 @@ class Board {
   Cycles run_due_actions(Cycles when);
   void after_reset();
   void apply_run_settings();
+  // SRAM as it comes up on silicon: noise, here a pattern the stack's depth can be read from.
+  void fill_sram();
 
   avr_t* avr_ = nullptr;
   void (*mcu_reset_)(avr_t*) = nullptr;
