@@ -55,12 +55,6 @@ bool is_4000_class(Model model) {
   return model == Model::sb4000flx || model == Model::sb5000flxa;
 }
 
-LinkStep step_of(LinkStep::Kind kind) {
-  LinkStep step{};
-  step.kind = kind;
-  return step;
-}
-
 }  // namespace
 
 void SerialLink::start(bool compressed, uint32_t now_ms) {
@@ -183,28 +177,30 @@ bool SerialLink::predict_motion(uint8_t* completing_byte, int16_t canonical[kAxi
   return false;
 }
 
-LinkStep SerialLink::next(uint32_t now_ms, bool output_idle) {
+LinkStep::Kind SerialLink::next(uint32_t now_ms, bool output_idle, LinkStep& step) {
   // Every wait below compares unsigned differences, which must not see a stamp from the future.
   if (static_cast<int32_t>(now_ms - latest_stamp_ms_) < 0) now_ms = latest_stamp_ms_;
-  if (family_ == Family::unknown) return run_prober(now_ms);
-  if (line_due_) return line_step();
-  if (found_due_) {
+  step.kind = LinkStep::Kind::wait;
+  if (family_ == Family::unknown) {
+    run_prober(now_ms, step);
+  } else if (line_due_) {
+    line_step(step);
+  } else if (found_due_) {
     found_due_ = false;
-    return step_of(LinkStep::Kind::found);
-  }
-  if (reinit_due_) {
+    step.kind = LinkStep::Kind::found;
+  } else if (reinit_due_) {
     reinit_due_ = false;
-    return step_of(LinkStep::Kind::reinitialised);
-  }
-  if (now_ms - last_packet_ms_ >= kGoneAfterMs) {
+    step.kind = LinkStep::Kind::reinitialised;
+  } else if (now_ms - last_packet_ms_ >= kGoneAfterMs) {
     lose(now_ms);
-    return step_of(LinkStep::Kind::gone);
+    step.kind = LinkStep::Kind::gone;
+  } else if (output_idle) {
+    // One command at a time, and only onto an idle line, so a command never lands inside
+    // another.
+    step.length = upkeep_command(now_ms, step.bytes, sizeof step.bytes);
+    if (step.length > 0) step.kind = LinkStep::Kind::send;
   }
-  // One command at a time, and only onto an idle line, so a command never lands inside another.
-  if (!output_idle) return step_of(LinkStep::Kind::wait);
-  LinkStep step = step_of(LinkStep::Kind::send);
-  step.length = upkeep_command(now_ms, step.bytes, sizeof step.bytes);
-  return step.length > 0 ? step : step_of(LinkStep::Kind::wait);
+  return step.kind;
 }
 
 void SerialLink::start_round(uint32_t now_ms) {
@@ -212,43 +208,42 @@ void SerialLink::start_round(uint32_t now_ms) {
   probing_ = true;
 }
 
-LinkStep SerialLink::run_prober(uint32_t now_ms) {
+void SerialLink::run_prober(uint32_t now_ms, LinkStep& step) {
   if (!probing_) {
-    if (static_cast<int32_t>(now_ms - retry_at_ms_) < 0) return step_of(LinkStep::Kind::wait);
+    if (static_cast<int32_t>(now_ms - retry_at_ms_) < 0) return;
     start_round(now_ms);
   }
   const ProbeStep probe = prober_.next(now_ms);
   switch (probe.kind) {
     case ProbeStep::Kind::wait:
-      break;
-    case ProbeStep::Kind::set_line: {
-      LinkStep step = step_of(LinkStep::Kind::set_line);
+      return;
+    case ProbeStep::Kind::set_line:
+      step.kind = LinkStep::Kind::set_line;
       step.line = probe.line;
-      return step;
-    }
-    case ProbeStep::Kind::send: {
-      LinkStep step = step_of(LinkStep::Kind::send);
+      return;
+    case ProbeStep::Kind::send:
+      step.kind = LinkStep::Kind::send;
+      step.length = 0;
       for (uint8_t i = 0; i < probe.length && i < sizeof step.bytes; ++i)
         step.bytes[step.length++] = probe.bytes[i];
-      return step;
-    }
+      return;
     case ProbeStep::Kind::found:
       adopt(probe.family, family_row(probe.family)->probe_ends_in_banner, now_ms);
-      return line_step();
+      line_step(step);
+      return;
     case ProbeStep::Kind::not_found:
       probing_ = false;
       retry_at_ms_ = now_ms + Prober::retry_delay_ms(failed_rounds_);
       if (failed_rounds_ < UINT8_MAX) ++failed_rounds_;
-      return step_of(LinkStep::Kind::not_found);
+      step.kind = LinkStep::Kind::not_found;
+      return;
   }
-  return step_of(LinkStep::Kind::wait);
 }
 
-LinkStep SerialLink::line_step() {
+void SerialLink::line_step(LinkStep& step) {
   line_due_ = false;
-  LinkStep step = step_of(LinkStep::Kind::set_line);
+  step.kind = LinkStep::Kind::set_line;
   step.line = family_row(family_)->line;
-  return step;
 }
 
 void SerialLink::adopt(Family family, bool after_reset_banner, uint32_t now_ms) {

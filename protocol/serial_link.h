@@ -44,7 +44,9 @@ struct LinkStep {
     gone,           // the device is counted gone: drop what is queued for it; probing restarts
   };
   Kind kind;
-  LineSetting line;
+  LineSetting line;  // set_line only
+  // send only: the rest keep whatever an earlier step left, as the bridge's main loop cannot
+  // afford to clear them on every pass.
   uint8_t length;
   uint8_t bytes[Initializer::kMaxCommandLength];
 };
@@ -61,10 +63,11 @@ class SerialLink {
   // act on them, the link's bookkeeping can wait that long.
   void on_byte(uint8_t byte, uint32_t now_ms, EventBuffer& out);
   void note_events(const EventBuffer& events, uint32_t now_ms);
-  // What to do now. `output_idle`: nothing is queued for the device, so an upkeep command will
-  // not land inside another. Bytes may carry a time up to 1 ms ahead of now_ms (the bridge stamps
-  // them with the next whole millisecond); the link then counts from the later of the two.
-  LinkStep next(uint32_t now_ms, bool output_idle);
+  // What to do now, written into `step` (its bytes only for a send) and returned.
+  // `output_idle`: nothing is queued for the device, so an upkeep command will not land inside
+  // another. Bytes may carry a time up to 1 ms ahead of now_ms (the bridge stamps them with the
+  // next whole millisecond); the link then counts from the later of the two.
+  LinkStep::Kind next(uint32_t now_ms, bool output_idle, LinkStep& step);
   // The host's LED report (docs/bridge.md §4.4).
   void set_host_led(bool on) { led_wanted_ = on; }
 
@@ -89,10 +92,10 @@ class SerialLink {
 
  private:
   void start_round(uint32_t now_ms);
-  LinkStep run_prober(uint32_t now_ms);
+  void run_prober(uint32_t now_ms, LinkStep& step);
   void adopt(Family family, bool after_reset_banner, uint32_t now_ms);
   // The family's own line settings, as adopt() chose them.
-  LinkStep line_step();
+  void line_step(LinkStep& step);
   void lose(uint32_t now_ms);
   void reinitialise(uint32_t now_ms);
   // Feeds one family's decoder; true when the byte completed one of its signature packets.

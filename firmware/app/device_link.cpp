@@ -10,9 +10,9 @@ void DeviceLink::start(uint32_t now_ms) {
 }
 
 bool DeviceLink::task(uint32_t now_ms) {
+  LinkStep step;
   for (;;) {
-    const LinkStep step = link_.next(now_ms, uart_tx_free() >= kUartTxCapacity - 1);
-    switch (step.kind) {
+    switch (link_.next(now_ms, uart_tx_free() >= kUartTxCapacity - 1, step)) {
       case LinkStep::Kind::set_line:
         uart_set_line(step.line);
         break;

@@ -113,9 +113,9 @@ void SerialSession::receive(std::string_view bytes, Clock::time_point now,
 void SerialSession::update(Clock::time_point now, std::vector<PortAction>& actions,
                            std::vector<InputEvent>& events) {
   const std::uint32_t now_ms = milliseconds(now);
+  LinkStep step;
   for (;;) {
-    const LinkStep step = link_.next(now_ms, true);
-    switch (step.kind) {
+    switch (link_.next(now_ms, true, step)) {
       case LinkStep::Kind::wait:
         break;
       case LinkStep::Kind::set_line:

@@ -63,9 +63,12 @@ struct Bench {
     for (; now <= end; ++now) {
       receive(pending);
       pending.clear();
-      for (LinkStep step = link.next(now, true); step.kind != Kind::wait;
-           step = link.next(now, true)) {
-        const std::string bytes(reinterpret_cast<const char*>(step.bytes), step.length);
+      LinkStep step;
+      while (link.next(now, true, step) != Kind::wait) {
+        const std::string bytes =
+            step.kind == Kind::send
+                ? std::string(reinterpret_cast<const char*>(step.bytes), step.length)
+                : std::string();
         steps.push_back({now, step.kind, bytes});
         if (step.kind == Kind::send) pending += answer(bytes);
       }
