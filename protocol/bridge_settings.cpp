@@ -38,8 +38,7 @@ bool decode_flag(uint8_t byte, bool* flag) {
 }
 
 bool known_personality(Personality personality) {
-  PersonalityProfile profile;
-  return find_personality(kPersonalityTable, personality, &profile);
+  return find_personality(kPersonalityTable, personality, nullptr);
 }
 
 }  // namespace

@@ -8,12 +8,14 @@ PersonalityProfile personality_row(const PersonalityTable& table, uint8_t index)
   return profile;
 }
 
+// Compares each row's personality where it lies, in flash, so that a search keeps no row on the
+// stack: the settings path that asks runs at the deepest point of the firmware's stack.
 bool find_personality(const PersonalityTable& table, Personality personality,
                       PersonalityProfile* profile) {
   for (uint8_t i = 0; i < table.count; ++i) {
-    const PersonalityProfile row = personality_row(table, i);
-    if (row.personality == personality) {
-      *profile = row;
+    const auto* field = reinterpret_cast<const uint8_t*>(&table.rows[i].personality);
+    if (flash_byte(field) == static_cast<uint8_t>(personality)) {
+      if (profile != nullptr) flash_copy(profile, &table.rows[i], sizeof *profile);
       return true;
     }
   }

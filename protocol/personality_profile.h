@@ -58,8 +58,8 @@ struct PersonalityTable {
 // The bridge's personalities (personality_profiles.cpp).
 extern const PersonalityTable kPersonalityTable;
 
-// Copies the row of the personality into *profile; false, leaving it untouched, when the table
-// has none.
+// Copies the row of the personality into *profile (unless profile is null, to only ask whether
+// the table has one); false, leaving it untouched, when the table has none.
 bool find_personality(const PersonalityTable& table, Personality personality,
                       PersonalityProfile* profile);
 // Row `index` of the table (index < table.count).
