@@ -6,6 +6,7 @@
 #include "host/app/headless.h"
 #include "host/app/run_sculptor.h"
 #include "host/app/sculptor_options.h"
+#include "host/sculpt/session_commands.h"
 #include "host/tools/command_line.h"
 
 int main(int argc, char** argv) {
@@ -18,6 +19,10 @@ int main(int argc, char** argv) {
   ballmouse::app::add_sculptor_options(app, options);
   if (const std::optional<int> stop = ballmouse::parse_command_line(app, argc, argv)) return *stop;
 
+  if (options.list_session_commands) {
+    std::cout << ballmouse::sculpt::session_command_listing().dump(2) << '\n';
+    return 0;
+  }
   if (!options.headless) return ballmouse::app::run_sculptor(options);
   ballmouse::sculpt::HeadlessOptions headless;
   headless.open = options.open;

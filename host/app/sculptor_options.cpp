@@ -196,6 +196,8 @@ void add_sculptor_options(CLI::App& command, SculptorOptions& options) {
                      "scripted runs)");
   command.add_flag("--restore", options.restore,
                    "Restore the work of a session that did not end cleanly, without asking");
+  command.add_flag("--list-session-commands", options.list_session_commands,
+                   "Print the session log's commands and their arguments as JSON and exit");
   // An option the chosen mode would ignore is a usage error, not a silent no-op.
   command.callback([&command, &options] {
     if (std::string problem = mode_problem(command, options); !problem.empty())

@@ -38,6 +38,7 @@ struct SculptorOptions {
   bool no_device = false;
   std::optional<std::filesystem::path> recovery_dir;  // instead of the user's state folder
   bool restore = false;                               // accept the restore offer without asking
+  bool list_session_commands = false;                 // print the command table and exit
 
   // Scripted runs never touch the user's recovery file nor show first-run help.
   bool scripted() const { return replay || demo || exit_after_replay; }

@@ -92,7 +92,7 @@ ApplyResult Session::apply(const SessionEvent& event) {
           } else if constexpr (std::is_same_v<T, KeyEvent>) {
             on_key(input);
           } else {
-            SessionCommands::run(*this, input);
+            run_session_command(*this, input);
           }
         },
         event.input);
@@ -111,19 +111,102 @@ ApplyResult Session::apply(const SessionEvent& event) {
 ApplyResult Session::save(const std::filesystem::path& path, const SaveOptions& options) {
   notices_.clear();
   ApplyResult result;
-  commit_deformation();
-  const std::filesystem::path resolved = path.is_relative() ? base_directory_ / path : path;
-  if (std::string refusal = save_refusal(); !refusal.empty()) {
+  if (std::string error = write_mesh(resolve(path.string()), options); !error.empty()) {
     result.kind = ApplyResult::Kind::failed;
-    result.message = "not saving '" + resolved.string() + "': " + refusal;
-  } else if (std::string error = save_mesh(mesh_arrays(), resolved, options, notices_);
-             !error.empty()) {
-    result.kind = ApplyResult::Kind::failed;
-    result.message = error;
+    result.message = std::move(error);
   }
   result.notices = std::move(notices_);
   notices_.clear();
   return result;
+}
+
+// ---------------------------------------------------------------------------------------------
+// What the commands do
+
+std::filesystem::path Session::resolve(const std::string& path) const {
+  const std::filesystem::path given(path);
+  return given.is_relative() ? base_directory_ / given : given;
+}
+
+void Session::open_document(Mesh&& mesh, MeshAdjacency&& adjacency,
+                            std::vector<std::string> notices) {
+  cancel_deformation();
+  finish_sweep();
+  replace_mesh(std::move(mesh), std::move(adjacency));
+  history_.clear();
+  first_ray_.reset();
+  opened();
+  for (std::string& notice : notices)
+    notices_.push_back(std::move(notice));
+}
+
+std::string Session::write_mesh(const std::filesystem::path& path, const SaveOptions& options) {
+  commit_deformation();
+  if (std::string refusal = save_refusal(); !refusal.empty())
+    return "not saving '" + path.string() + "': " + refusal;
+  return save_mesh(mesh_arrays(), path, options, notices_);
+}
+
+void Session::choose_tool(Tool tool) {
+  finish_sweep();
+  if (tool != Tool::deform) commit_deformation();
+  pivot_drag_.reset();
+  if (tool != Tool::create) first_ray_.reset();
+  tool_ = tool;
+}
+
+void Session::choose_falloff(Falloff falloff) {
+  falloff_ = falloff;
+  restart_deformation();
+}
+
+void Session::set_mirror(const std::optional<MirrorPlane>& plane) {
+  mirror_ = plane;
+  restart_deformation();
+}
+
+void Session::choose_element(Element element) {
+  finish_sweep();
+  element_ = element;
+}
+
+void Session::set_sweep_settings(const SweepSettings& settings) {
+  sweep_settings_ = settings;
+}
+
+void Session::set_motion_settings(const MotionSettings& settings) {
+  motion_ = settings;
+}
+
+void Session::set_projection(const Projection& projection) {
+  chain_.projection = projection;
+}
+
+void Session::set_view(const ViewSettings& view) {
+  view_ = view;
+}
+
+void Session::bind_button(int button, ButtonAction action) {
+  button_actions_.at(static_cast<size_t>(button - 1)) = action;
+}
+
+void Session::commit_and_finish_sweep() {
+  commit_deformation();
+  finish_sweep();
+}
+
+void Session::deform(uint32_t apex, const glm::dvec3& offset) {
+  if (!deformation_ || deformation_->apex != apex) begin_deformation_at(apex);
+  set_offset(offset);
+}
+
+void Session::cancel() {
+  cancel_deformation();
+  first_ray_.reset();
+}
+
+void Session::place_pivot(const glm::dvec3& point) {
+  set_pivot(glm::dvec3(chain_.node * chain_.model * glm::dvec4(point, 1.0)), chain_);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -287,12 +370,11 @@ void Session::on_key(const KeyEvent& key) {
   } else if (key.key == "enter") {
     commit_deformation();
   } else if (key.key == "escape") {
-    cancel_deformation();
-    first_ray_.reset();
+    cancel();
   } else if (key.key == "delete") {
-    SessionCommands::run(*this, CommandEvent{"delete", nlohmann::json::object()});
+    run_session_command(*this, CommandEvent{"delete", nlohmann::json::object()});
   } else if (ctrl && key.key == "a") {
-    SessionCommands::run(*this, CommandEvent{"select-all", nlohmann::json::object()});
+    run_session_command(*this, CommandEvent{"select-all", nlohmann::json::object()});
   }
 }
 

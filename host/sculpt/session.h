@@ -129,9 +129,46 @@ class Session {
   // The running deformation's span, or the span of the last deformation that ended.
   const std::optional<DeformationSpan>& deformation_span() const { return deformation_span_; }
 
- private:
-  friend class SessionCommands;
+  // What the commands of the session log do (session_commands.cpp), each keeping the
+  // document's rules itself: which running deformation is committed or cancelled, which sweep
+  // or drag ends, what becomes one undo step.
 
+  // A path of a command, relative to the base directory unless absolute.
+  std::filesystem::path resolve(const std::string& path) const;
+  // A document made from the arrays (cmd primitive), or read from a file (cmd load, with the
+  // file's notices): empty history, the mesh later saves are checked against.
+  void new_document(const MeshArrays& arrays);
+  void open_document(Mesh&& mesh, MeshAdjacency&& adjacency, std::vector<std::string> notices);
+  // Commits a running deformation and writes the mesh to the resolved path: why not, or empty.
+  std::string write_mesh(const std::filesystem::path& path, const SaveOptions& options);
+  void choose_tool(Tool tool);
+  void choose_falloff(Falloff falloff);
+  void set_mirror(const std::optional<MirrorPlane>& plane);
+  void choose_element(Element element);
+  void set_sweep_settings(const SweepSettings& settings);
+  void set_motion_settings(const MotionSettings& settings);
+  void set_projection(const Projection& projection);
+  void set_view(const ViewSettings& view);
+  void bind_button(int button, ButtonAction action);  // button 1..256
+  void run_action(ButtonAction action);
+  // Before a selection edit: a running deformation committed, a sweep ended.
+  void commit_and_finish_sweep();
+  // One undo step under the label.
+  void change_selection(const std::string& label, std::vector<SelectionChange> changes);
+  void edit_topology(const std::string& label, MeshDiff diff);
+  // The deformation at the apex, begun (committing any other) if needed, displaced by offset.
+  void deform(uint32_t apex, const glm::dvec3& offset);
+  void commit_deformation();
+  // Drops a running deformation and a first creation ray.
+  void cancel();
+  void undo();
+  void redo();
+  // The centre of rotation to a point in model coordinates; nothing moves on screen.
+  void place_pivot(const glm::dvec3& point);
+  // The vertices of the selection: those selected and the corners of selected edges and faces.
+  std::vector<uint32_t> deformation_vertices() const;
+
+ private:
   struct Sweep {
     SweepMode mode;
     Element element;
@@ -153,17 +190,13 @@ class Session {
   void on_press(const PressEvent& press);
   void on_release(const ReleaseEvent& release);
   void on_key(const KeyEvent& key);
-  void run_action(ButtonAction action);
 
   // The document.
-  void new_document(const MeshArrays& arrays);
   // The mesh just loaded or made is the one later saves are checked against.
   void opened();
   void replace_mesh(Mesh&& mesh, MeshAdjacency&& adjacency);
   const SpatialIndex& index();
   void record(UndoStep step);
-  void undo();
-  void redo();
   void revert(Change& change);
   void reapply(Change& change);
   void apply_geometry(const GeometryChange& change, bool forward);
@@ -171,18 +204,14 @@ class Session {
   // Rebuilds the mesh with the diff applied (forward) or reverted; the refusal if the result
   // would not be a valid mesh, with nothing changed.
   std::string apply_topology(TopologyChange& change, bool forward);
-  void edit_topology(const std::string& label, MeshDiff diff);
-  void change_selection(const std::string& label, std::vector<SelectionChange> changes);
 
   // Deformation.
-  std::vector<uint32_t> deformation_vertices() const;
   // What a deformation at the apex moves: the selected vertices, or with nothing selected the
   // default region around the apex (default_deformation_region).
   std::vector<uint32_t> deformation_region(uint32_t apex) const;
   void begin_deformation_at(uint32_t apex);
   void restart_deformation();
   void set_offset(const glm::dvec3& offset);
-  void commit_deformation();
   void cancel_deformation();
   void geometry_changed();
   void deformation_began();

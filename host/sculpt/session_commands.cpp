@@ -1,8 +1,9 @@
 #include "host/sculpt/session_commands.h"
 
 #include <algorithm>
-#include <cmath>
-#include <set>
+#include <array>
+#include <limits>
+#include <string_view>
 #include <utility>
 
 #include "host/sculpt/cube.h"
@@ -12,7 +13,6 @@
 #include "host/sculpt/icosphere.h"
 #include "host/sculpt/load_mesh.h"
 #include "host/sculpt/merge_vertices.h"
-#include "host/sculpt/move_pivot.h"
 #include "host/sculpt/plane_grid.h"
 #include "host/sculpt/polygonize.h"
 #include "host/sculpt/session_outcome.h"
@@ -23,139 +23,88 @@
 namespace ballmouse::sculpt {
 namespace {
 
-using nlohmann::json;
+template <typename T>
+using Meaning = std::pair<std::string_view, T>;
 
-// A command's arguments, each read once; done() fails on any argument nobody read.
-class Arguments {
- public:
-  explicit Arguments(const CommandEvent& command) : command_(command) {}
+const Meaning<SweepMode> kSweepModes[] = {
+    {"add", SweepMode::add}, {"remove", SweepMode::remove}, {"toggle", SweepMode::toggle}};
+const Meaning<bool> kVisibleOnly[] = {{"visible-only", true}, {"see-through", false}};
+const Meaning<ProjectionKind> kProjectionKinds[] = {{"perspective", ProjectionKind::perspective},
+                                                    {"orthographic", ProjectionKind::orthographic}};
+const Meaning<StereoMode> kStereoModes[] = {{"off", StereoMode::off},
+                                            {"anaglyph", StereoMode::anaglyph},
+                                            {"side-by-side", StereoMode::side_by_side}};
+const Meaning<Shading> kShadings[] = {{"smooth", Shading::smooth}, {"flat", Shading::flat}};
+const Meaning<Lighting> kLightings[] = {{"headlight", Lighting::headlight},
+                                        {"matcap", Lighting::matcap}};
+const Meaning<ButtonAction> kButtonActions[] = {
+    {"none", ButtonAction::none},
+    {"dominant-axis", ButtonAction::dominant_axis},
+    {"translation-lock", ButtonAction::translation_lock},
+    {"rotation-lock", ButtonAction::rotation_lock},
+    {"reset-view", ButtonAction::reset_view},
+    {"commit", ButtonAction::commit},
+    {"undo", ButtonAction::undo},
+    {"redo", ButtonAction::redo}};
+// The plane's normal; "none", no plane, is the zero vector.
+const Meaning<glm::dvec3> kMirrorAxes[] = {{"x", {1.0, 0.0, 0.0}},
+                                           {"y", {0.0, 1.0, 0.0}},
+                                           {"z", {0.0, 0.0, 1.0}},
+                                           {"none", {0.0, 0.0, 0.0}}};
 
-  bool has(const char* name) const { return command_.arguments.contains(name); }
+template <typename T, size_t N>
+std::vector<std::string> spellings(const Meaning<T> (&meanings)[N]) {
+  std::vector<std::string> names;
+  for (const auto& [spelling, meaning] : meanings)
+    names.emplace_back(spelling);
+  return names;
+}
 
-  int64_t integer(const char* name, int64_t lo, int64_t hi) {
-    const json& value = required(name);
-    if (!value.is_number_integer() || value.get<int64_t>() < lo || value.get<int64_t>() > hi)
-      fail(quoted(name) + " must be an integer from " + std::to_string(lo) + " to " +
-           std::to_string(hi));
-    return value.get<int64_t>();
-  }
-  int64_t integer_or(const char* name, int64_t lo, int64_t hi, int64_t fallback) {
-    return has(name) ? integer(name, lo, hi) : fallback;
-  }
+template <typename T, size_t N, typename Name>
+std::vector<std::string> spellings(const std::array<T, N>& values, Name name) {
+  std::vector<std::string> names;
+  for (const T value : values)
+    names.emplace_back(name(value));
+  return names;
+}
 
-  double number(const char* name, double lo, double hi) {
-    const json& value = required(name);
-    if (!value.is_number() || !(value.get<double>() >= lo && value.get<double>() <= hi))
-      fail(quoted(name) + " must be a number from " + std::to_string(lo) + " to " +
-           std::to_string(hi));
-    return value.get<double>();
-  }
-  double number_or(const char* name, double lo, double hi, double fallback) {
-    return has(name) ? number(name, lo, hi) : fallback;
-  }
+const std::vector<std::string> kShapes = {"uvsphere", "icosphere", "cylinder", "cube", "grid"};
+const std::vector<std::string> kToolNames = spellings(
+    std::array{Tool::navigate, Tool::create, Tool::select, Tool::deform, Tool::pivot}, tool_name);
+const std::vector<std::string> kElementNames =
+    spellings(std::array{Element::vertex, Element::edge, Element::face}, element_name);
 
-  bool boolean_or(const char* name, bool fallback) {
-    if (!has(name)) return fallback;
-    const json& value = required(name);
-    if (!value.is_boolean()) fail(quoted(name) + " must be true or false");
-    return value.get<bool>();
-  }
-
-  std::string text(const char* name) {
-    const json& value = required(name);
-    if (!value.is_string()) fail(quoted(name) + " must be a string");
-    return value.get<std::string>();
-  }
-  std::string text_or(const char* name, const std::string& fallback) {
-    return has(name) ? text(name) : fallback;
-  }
-
-  // One of the names, or the failure listing them.
-  template <typename T>
-  T choice(const char* name, const std::vector<std::pair<std::string_view, T>>& names) {
-    const std::string value = text(name);
-    std::string listed;
-    for (const auto& [spelling, meaning] : names) {
-      if (spelling == value) return meaning;
-      listed += (listed.empty() ? "" : ", ") + std::string(spelling);
-    }
-    fail(quoted(name) + " must be one of " + listed + " (not \"" + value + "\")");
-  }
-
-  glm::dvec3 vector3(const char* name) {
-    const json& value = required(name);
-    bool valid = value.is_array() && value.size() == 3;
-    glm::dvec3 result(0.0);
-    for (size_t i = 0; valid && i < 3; ++i) {
-      valid = value[i].is_number() && std::isfinite(value[i].get<double>());
-      if (valid) result[static_cast<int>(i)] = value[i].get<double>();
-    }
-    if (!valid) fail(quoted(name) + " must be three finite numbers [x, y, z]");
-    return result;
-  }
-
-  std::vector<uint32_t> indices(const char* name, size_t count, const char* what) {
-    const json& value = required(name);
-    if (!value.is_array()) fail(quoted(name) + " must be a list of " + what + " indices");
-    std::vector<uint32_t> result;
-    for (const json& item : value) {
-      if (!item.is_number_integer() || item.get<int64_t>() < 0)
-        fail(quoted(name) + " must be a list of " + what + " indices (0-based integers)");
-      if (static_cast<uint64_t>(item.get<int64_t>()) >= count)
-        fail(quoted(name) + ": there is no " + what + " " + std::to_string(item.get<int64_t>()) +
-             " (the mesh has " + std::to_string(count) + ")");
-      result.push_back(static_cast<uint32_t>(item.get<int64_t>()));
-    }
-    return result;
-  }
-
-  std::vector<std::pair<uint32_t, uint32_t>> vertex_pairs(const char* name, size_t count) {
-    const json& value = required(name);
-    const std::string shape = quoted(name) + " must be a list of [a, b] vertex pairs";
-    if (!value.is_array()) fail(shape);
-    std::vector<std::pair<uint32_t, uint32_t>> result;
-    for (const json& item : value) {
-      if (!item.is_array() || item.size() != 2) fail(shape);
-      uint32_t ends[2];
-      for (size_t i = 0; i < 2; ++i) {
-        if (!item[i].is_number_integer() || item[i].get<int64_t>() < 0 ||
-            static_cast<uint64_t>(item[i].get<int64_t>()) >= count)
-          fail(shape + " of existing vertices (the mesh has " + std::to_string(count) + ")");
-        ends[i] = static_cast<uint32_t>(item[i].get<int64_t>());
-      }
-      result.emplace_back(ends[0], ends[1]);
-    }
-    return result;
-  }
-
-  void done() const {
-    for (const auto& [key, value] : command_.arguments.items())
-      if (read_.count(key) == 0) fail("unknown argument " + quoted(key.c_str()));
-  }
-
-  [[noreturn]] void fail(const std::string& message) const {
-    throw Failure{"cmd " + command_.name + ": " + message};
-  }
-
- private:
-  static std::string quoted(const char* name) { return std::string("\"") + name + "\""; }
-
-  const json& required(const char* name) {
-    read_.insert(name);
-    const auto it = command_.arguments.find(name);
-    if (it == command_.arguments.end()) fail("missing argument " + quoted(name));
-    return *it;
-  }
-
-  const CommandEvent& command_;
-  std::set<std::string> read_;
-};
-
-Element element_argument(Arguments& args) {
-  const std::string name = args.text("element");
-  const auto element = element_from_name(name);
-  if (!element) args.fail("\"element\" must be vertex, edge or face (not \"" + name + "\")");
-  return *element;
+// The rows of the argument specs.
+ArgumentSpec of_kind(std::string_view name, ArgumentKind kind, bool required = false) {
+  ArgumentSpec spec;
+  spec.name = name;
+  spec.kind = kind;
+  spec.required = required;
+  return spec;
+}
+ArgumentSpec integer_in(std::string_view name, int64_t lo, int64_t hi, bool required = false) {
+  ArgumentSpec spec = of_kind(name, ArgumentKind::integer, required);
+  spec.lo = static_cast<double>(lo);
+  spec.hi = static_cast<double>(hi);
+  return spec;
+}
+ArgumentSpec number_in(std::string_view name, double lo, double hi) {
+  ArgumentSpec spec = of_kind(name, ArgumentKind::number);
+  spec.lo = lo;
+  spec.hi = hi;
+  return spec;
+}
+ArgumentSpec choice_of(std::string_view name, std::vector<std::string> choices,
+                       bool required = false, ChoiceWording wording = ChoiceWording::one_of) {
+  ArgumentSpec spec = of_kind(name, ArgumentKind::choice, required);
+  spec.choices = std::move(choices);
+  spec.wording = wording;
+  return spec;
+}
+constexpr bool kRequired = true;
+constexpr bool kOptional = false;
+ArgumentSpec element_spec(bool required = kOptional) {
+  return choice_of("element", kElementNames, required, ChoiceWording::listed);
 }
 
 // The flips that turn flags into exactly `wanted` (set), or add or remove them.
@@ -179,386 +128,492 @@ SelectionChange flips_to(Element element, const std::vector<uint8_t>& flags,
   return change;
 }
 
-}  // namespace
+// ---------------------------------------------------------------------------------------------
+// Document
 
-void SessionCommands::run(Session& session, const CommandEvent& command) {
-  Arguments args(command);
-  const std::string& name = command.name;
-  Mesh& mesh = session.mesh_;
-  const size_t vertex_count = mesh.n_vertices();
-  auto resolve = [&](const std::string& path) {
-    const std::filesystem::path given(path);
-    return given.is_relative() ? session.base_directory_ / given : given;
-  };
-  auto selected_vertices = [&] { return selected_indices(session.selection_.vertices); };
-  auto selected_vertex_pairs = [&] {
-    std::vector<std::pair<uint32_t, uint32_t>> pairs;
-    for (const uint32_t e : selected_indices(session.selection_.edges)) {
-      const auto halfedge = mesh.halfedge_handle(mesh.edge_handle(static_cast<int>(e)), 0);
-      pairs.emplace_back(mesh.from_vertex_handle(halfedge).idx(),
-                         mesh.to_vertex_handle(halfedge).idx());
-    }
-    return pairs;
-  };
+void primitive(Session& session, Arguments& args) {
+  const std::string shape = args.choice("shape");
+  MeshArrays arrays;
+  if (shape == "uvsphere") {
+    uv_sphere(static_cast<int>(args.integer_or("rings", 2, 2048, 16)),
+              static_cast<int>(args.integer_or("segments", 3, 4096, 32)), arrays);
+  } else if (shape == "icosphere") {
+    if (args.has("frequency"))
+      icosphere(static_cast<int>(args.integer("frequency")), arrays);
+    else
+      icosphere(1 << args.integer_or("level", 3), arrays);
+  } else if (shape == "cylinder") {
+    cylinder(static_cast<int>(args.integer_or("segments", 3, 4096, 32)),
+             static_cast<int>(args.integer_or("rings", 1, 2048, 1)), arrays);
+  } else if (shape == "cube") {
+    cube(static_cast<int>(args.integer_or("segments", 1, 1024, 1)), arrays);
+  } else {
+    plane_grid(static_cast<int>(args.integer_or("segments", 1, 2048, 10)), arrays);
+  }
+  args.done();
+  session.new_document(arrays);
+}
 
-  if (name == "primitive") {
-    const std::string shape = args.text("shape");
-    MeshArrays arrays;
-    if (shape == "uvsphere") {
-      uv_sphere(static_cast<int>(args.integer_or("rings", 2, 2048, 16)),
-                static_cast<int>(args.integer_or("segments", 3, 4096, 32)), arrays);
-    } else if (shape == "icosphere") {
-      if (args.has("frequency"))
-        icosphere(static_cast<int>(args.integer("frequency", 1, 700)), arrays);
-      else
-        icosphere(1 << args.integer_or("level", 0, 9, 3), arrays);
-    } else if (shape == "cylinder") {
-      cylinder(static_cast<int>(args.integer_or("segments", 3, 4096, 32)),
-               static_cast<int>(args.integer_or("rings", 1, 2048, 1)), arrays);
-    } else if (shape == "cube") {
-      cube(static_cast<int>(args.integer_or("segments", 1, 1024, 1)), arrays);
-    } else if (shape == "grid") {
-      plane_grid(static_cast<int>(args.integer_or("segments", 1, 2048, 10)), arrays);
+void load(Session& session, Arguments& args) {
+  const std::filesystem::path path = session.resolve(args.text("path"));
+  args.done();
+  Mesh loaded;
+  MeshAdjacency adjacency;
+  LoadResult result = load_mesh(path, loaded, adjacency);
+  if (!result.ok()) throw Failure{"cmd load: " + result.error};
+  session.open_document(std::move(loaded), std::move(adjacency), std::move(result.notices));
+}
+
+void save(Session& session, Arguments& args) {
+  const std::filesystem::path path = session.resolve(args.text("path"));
+  SaveOptions options;
+  options.binary = args.boolean_or("binary", true);
+  args.done();
+  if (std::string error = session.write_mesh(path, options); !error.empty())
+    throw Failure{"cmd save: " + error};
+}
+
+// ---------------------------------------------------------------------------------------------
+// Tools and settings
+
+void tool(Session& session, Arguments& args) {
+  const auto chosen = tool_from_name(args.choice("tool"));
+  args.done();
+  session.choose_tool(*chosen);
+}
+
+void falloff(Session& session, Arguments& args) {
+  const auto chosen = falloff_from_name(args.choice("falloff"));
+  args.done();
+  session.choose_falloff(*chosen);
+}
+
+void mirror(Session& session, Arguments& args) {
+  std::optional<MirrorPlane> plane;
+  if (args.has("normal")) {
+    const glm::dvec3 normal = args.point("normal");
+    if (glm::length(normal) == 0.0) args.fail("\"normal\" must not be zero");
+    plane = MirrorPlane{glm::normalize(normal), args.number_or("offset", 0.0)};
+  } else {
+    const glm::dvec3 normal = args.choice<glm::dvec3>("axis", kMirrorAxes);
+    const double offset = args.number_or("offset", 0.0);
+    if (normal != glm::dvec3(0.0)) plane = MirrorPlane{normal, offset};
+  }
+  args.done();
+  session.set_mirror(plane);
+}
+
+void element(Session& session, Arguments& args) {
+  const auto chosen = element_from_name(args.choice("element"));
+  args.done();
+  session.choose_element(*chosen);
+}
+
+void sweep(Session& session, Arguments& args) {
+  SweepSettings settings = session.sweep_settings();
+  if (args.has("mode")) settings.mode = args.choice<SweepMode>("mode", kSweepModes);
+  if (args.has("visibility")) settings.visible_only = args.choice<bool>("visibility", kVisibleOnly);
+  settings.radius = args.number_or("radius", settings.radius);
+  args.done();
+  session.set_sweep_settings(settings);
+}
+
+void navigation(Session& session, Arguments& args) {
+  MotionSettings motion = session.motion_settings();
+  motion.translation_gain = args.number_or("translation-gain", motion.translation_gain);
+  motion.rotation_gain = args.number_or("rotation-gain", motion.rotation_gain);
+  motion.translation_locked = args.boolean_or("translation-lock", motion.translation_locked);
+  motion.rotation_locked = args.boolean_or("rotation-lock", motion.rotation_locked);
+  motion.dominant_axis = args.boolean_or("dominant-axis", motion.dominant_axis);
+  args.done();
+  session.set_motion_settings(motion);
+}
+
+void projection(Session& session, Arguments& args) {
+  Projection projection = session.chain().projection;
+  if (args.has("kind")) projection.kind = args.choice<ProjectionKind>("kind", kProjectionKinds);
+  projection.vertical_fov =
+      glm::radians(args.number_or("fov", glm::degrees(projection.vertical_fov)));
+  projection.half_height = args.number_or("half-height", projection.half_height);
+  args.done();
+  session.set_projection(projection);
+}
+
+void view(Session& session, Arguments& args) {
+  ViewSettings view = session.view();
+  if (args.has("stereo")) view.stereo = args.choice<StereoMode>("stereo", kStereoModes);
+  view.eye_separation = args.number_or("eye-separation", view.eye_separation);
+  if (args.has("shading")) view.shading = args.choice<Shading>("shading", kShadings);
+  if (args.has("lighting")) view.lighting = args.choice<Lighting>("lighting", kLightings);
+  view.wireframe = args.boolean_or("wireframe", view.wireframe);
+  view.show_selection = args.boolean_or("selection", view.show_selection);
+  view.show_deformation = args.boolean_or("deformation", view.show_deformation);
+  view.show_pivot = args.boolean_or("pivot", view.show_pivot);
+  args.done();
+  session.set_view(view);
+}
+
+void reset_view(Session& session, Arguments& args) {
+  args.done();
+  session.run_action(ButtonAction::reset_view);
+}
+
+void bind_button(Session& session, Arguments& args) {
+  const auto button = static_cast<int>(args.integer("button"));
+  const ButtonAction action = args.choice<ButtonAction>("action", kButtonActions);
+  args.done();
+  session.bind_button(button, action);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Selection
+
+void select_listed(Session& session, Arguments& args) {
+  const Mesh& mesh = session.mesh();
+  const Selection& selection = session.selection();
+  const std::string mode = args.choice_or("mode", "set");
+  std::vector<SelectionChange> changes;
+  if (args.has("vertices"))
+    changes.push_back(selection_change(Element::vertex, selection.vertices,
+                                       args.indices("vertices", mesh.n_vertices()), mode));
+  if (args.has("faces"))
+    changes.push_back(selection_change(Element::face, selection.faces,
+                                       args.indices("faces", mesh.n_faces()), mode));
+  if (args.has("edges")) {
+    std::vector<uint32_t> edges;
+    for (const auto& [a, b] : args.vertex_pairs("edges", mesh.n_vertices())) {
+      const auto halfedge = mesh.find_halfedge(mesh.vertex_handle(static_cast<int>(a)),
+                                               mesh.vertex_handle(static_cast<int>(b)));
+      if (!halfedge.is_valid())
+        args.fail("vertices " + std::to_string(a) + " and " + std::to_string(b) +
+                  " are not joined by an edge");
+      edges.push_back(static_cast<uint32_t>(mesh.edge_handle(halfedge).idx()));
+    }
+    changes.push_back(selection_change(Element::edge, selection.edges, edges, mode));
+  }
+  if (changes.empty()) args.fail("give \"vertices\", \"edges\" or \"faces\"");
+  args.done();
+  session.commit_and_finish_sweep();
+  session.change_selection("select", std::move(changes));
+}
+
+// The "element" argument, or the session's element when it is left out.
+Element element_or_current(Session& session, Arguments& args) {
+  const Element element =
+      args.has("element") ? *element_from_name(args.choice("element")) : session.element();
+  return element;
+}
+
+// Every flag of the element set to the result of `wanted` on its current value.
+template <typename Wanted>
+void select_each(Session& session, Arguments& args, const std::string& label, Wanted wanted) {
+  const Element element = element_or_current(session, args);
+  args.done();
+  session.commit_and_finish_sweep();
+  const std::vector<uint8_t>& flags = session.selection().of(element);
+  std::vector<uint8_t> result(flags.size());
+  std::transform(flags.begin(), flags.end(), result.begin(), wanted);
+  session.change_selection(label, {flips_to(element, flags, result)});
+}
+
+void select_all(Session& session, Arguments& args) {
+  select_each(session, args, "select-all", [](uint8_t) -> uint8_t { return 1; });
+}
+
+void select_none(Session& session, Arguments& args) {
+  select_each(session, args, "select-none", [](uint8_t) -> uint8_t { return 0; });
+}
+
+void select_invert(Session& session, Arguments& args) {
+  select_each(session, args, "select-invert",
+              [](uint8_t flag) -> uint8_t { return flag != 0 ? 0 : 1; });
+}
+
+// Growing: a selected element selects its neighbours (vertices joined by an edge; edges and
+// faces sharing a vertex). Shrinking: a selected element with an unselected neighbour is
+// dropped. `rings` times.
+void grow_or_shrink(Session& session, Arguments& args, const std::string& label, bool grow) {
+  const Element element = element_or_current(session, args);
+  const auto rings = static_cast<int>(args.integer_or("rings", 1));
+  args.done();
+  session.commit_and_finish_sweep();
+  const Mesh& mesh = session.mesh();
+  const MeshAdjacency& adjacency = session.adjacency();
+  const std::vector<uint8_t>& flags = session.selection().of(element);
+  std::vector<uint8_t> wanted = flags;
+  auto vertices_of = [&](uint32_t i, std::vector<uint32_t>& out) {
+    out.clear();
+    if (element == Element::vertex) {
+      out.push_back(i);
+    } else if (element == Element::face) {
+      out.assign(adjacency.face_vertices.begin() + adjacency.face_offsets[i],
+                 adjacency.face_vertices.begin() + adjacency.face_offsets[i + 1]);
     } else {
-      args.fail("\"shape\" must be uvsphere, icosphere, cylinder, cube or grid (not \"" + shape +
-                "\")");
+      const auto halfedge = mesh.halfedge_handle(mesh.edge_handle(static_cast<int>(i)), 0);
+      out = {static_cast<uint32_t>(mesh.from_vertex_handle(halfedge).idx()),
+             static_cast<uint32_t>(mesh.to_vertex_handle(halfedge).idx())};
     }
-    args.done();
-    session.new_document(arrays);
-  } else if (name == "load") {
-    const std::filesystem::path path = resolve(args.text("path"));
-    args.done();
-    Mesh loaded;
-    MeshAdjacency adjacency;
-    LoadResult result = load_mesh(path, loaded, adjacency);
-    if (!result.ok()) throw Failure{"cmd load: " + result.error};
-    session.cancel_deformation();
-    session.finish_sweep();
-    session.replace_mesh(std::move(loaded), std::move(adjacency));
-    session.history_.clear();
-    session.first_ray_.reset();
-    session.opened();
-    for (std::string& notice : result.notices)
-      session.notices_.push_back(std::move(notice));
-  } else if (name == "save") {
-    const std::filesystem::path path = resolve(args.text("path"));
-    SaveOptions options;
-    options.binary = args.boolean_or("binary", true);
-    args.done();
-    session.commit_deformation();
-    if (std::string refusal = session.save_refusal(); !refusal.empty())
-      throw Failure{"cmd save: not saving '" + path.string() + "': " + refusal};
-    if (std::string error = save_mesh(session.mesh_arrays(), path, options, session.notices_);
-        !error.empty())
-      throw Failure{"cmd save: " + error};
-  } else if (name == "tool") {
-    const std::string tool_text = args.text("tool");
-    const auto tool = tool_from_name(tool_text);
-    if (!tool)
-      args.fail("\"tool\" must be one of navigate, create, select, deform, pivot (not \"" +
-                tool_text + "\")");
-    args.done();
-    session.finish_sweep();
-    if (*tool != Tool::deform) session.commit_deformation();
-    session.pivot_drag_.reset();
-    if (*tool != Tool::create) session.first_ray_.reset();
-    session.tool_ = *tool;
-  } else if (name == "falloff") {
-    const std::string falloff_text = args.text("falloff");
-    const auto falloff = falloff_from_name(falloff_text);
-    if (!falloff)
-      args.fail("unknown falloff \"" + falloff_text +
-                "\" (bell, cusp, single, box, sine, wave, alps, smooth, sphere, root, "
-                "inverse-square, sharp, linear, constant)");
-    args.done();
-    session.falloff_ = *falloff;
-    session.restart_deformation();
-  } else if (name == "mirror") {
-    std::optional<MirrorPlane> plane;
-    if (args.has("normal")) {
-      const glm::dvec3 normal = args.vector3("normal");
-      if (glm::length(normal) == 0.0) args.fail("\"normal\" must not be zero");
-      plane = MirrorPlane{glm::normalize(normal), args.number_or("offset", -1e9, 1e9, 0.0)};
+  };
+  auto elements_at = [&](uint32_t v, std::vector<uint32_t>& out) {
+    out.clear();
+    if (element == Element::vertex) {
+      out.assign(adjacency.neighbours.begin() + adjacency.neighbour_offsets[v],
+                 adjacency.neighbours.begin() + adjacency.neighbour_offsets[v + 1]);
+    } else if (element == Element::face) {
+      out.assign(adjacency.vertex_faces.begin() + adjacency.vertex_face_offsets[v],
+                 adjacency.vertex_faces.begin() + adjacency.vertex_face_offsets[v + 1]);
     } else {
-      const std::string axis = args.text("axis");
-      const double offset = args.number_or("offset", -1e9, 1e9, 0.0);
-      if (axis == "x")
-        plane = MirrorPlane{{1.0, 0.0, 0.0}, offset};
-      else if (axis == "y")
-        plane = MirrorPlane{{0.0, 1.0, 0.0}, offset};
-      else if (axis == "z")
-        plane = MirrorPlane{{0.0, 0.0, 1.0}, offset};
-      else if (axis != "none")
-        args.fail("\"axis\" must be x, y, z or none (or give \"normal\")");
+      for (const auto halfedge : mesh.voh_range(mesh.vertex_handle(static_cast<int>(v))))
+        out.push_back(static_cast<uint32_t>(mesh.edge_handle(halfedge).idx()));
     }
-    args.done();
-    session.mirror_ = plane;
-    session.restart_deformation();
-  } else if (name == "element") {
-    const Element element = element_argument(args);
-    args.done();
-    session.finish_sweep();
-    session.element_ = element;
-  } else if (name == "sweep") {
-    SweepSettings settings = session.sweep_settings_;
-    if (args.has("mode"))
-      settings.mode = args.choice<SweepMode>(
-          "mode",
-          {{"add", SweepMode::add}, {"remove", SweepMode::remove}, {"toggle", SweepMode::toggle}});
-    if (args.has("visibility"))
-      settings.visible_only =
-          args.choice<bool>("visibility", {{"visible-only", true}, {"see-through", false}});
-    settings.radius = args.number_or("radius", 0.5, 1000.0, settings.radius);
-    args.done();
-    session.sweep_settings_ = settings;
-  } else if (name == "select") {
-    const std::string mode = args.text_or("mode", "set");
-    if (mode != "set" && mode != "add" && mode != "remove")
-      args.fail("\"mode\" must be set, add or remove (not \"" + mode + "\")");
-    std::vector<SelectionChange> changes;
-    if (args.has("vertices"))
-      changes.push_back(selection_change(Element::vertex, session.selection_.vertices,
-                                         args.indices("vertices", vertex_count, "vertex"), mode));
-    if (args.has("faces"))
-      changes.push_back(selection_change(Element::face, session.selection_.faces,
-                                         args.indices("faces", mesh.n_faces(), "face"), mode));
-    if (args.has("edges")) {
-      std::vector<uint32_t> edges;
-      for (const auto& [a, b] : args.vertex_pairs("edges", vertex_count)) {
-        const auto halfedge = mesh.find_halfedge(mesh.vertex_handle(static_cast<int>(a)),
-                                                 mesh.vertex_handle(static_cast<int>(b)));
-        if (!halfedge.is_valid())
-          args.fail("vertices " + std::to_string(a) + " and " + std::to_string(b) +
-                    " are not joined by an edge");
-        edges.push_back(static_cast<uint32_t>(mesh.edge_handle(halfedge).idx()));
-      }
-      changes.push_back(selection_change(Element::edge, session.selection_.edges, edges, mode));
-    }
-    if (changes.empty()) args.fail("give \"vertices\", \"edges\" or \"faces\"");
-    args.done();
-    session.commit_deformation();
-    session.finish_sweep();
-    session.change_selection("select", std::move(changes));
-  } else if (name == "select-all" || name == "select-none" || name == "select-invert") {
-    const Element element = args.has("element") ? element_argument(args) : session.element_;
-    args.done();
-    session.commit_deformation();
-    session.finish_sweep();
-    const std::vector<uint8_t>& flags = session.selection_.of(element);
-    std::vector<uint8_t> wanted(flags.size(), name == "select-all" ? 1 : 0);
-    if (name == "select-invert")
-      for (size_t i = 0; i < flags.size(); ++i)
-        wanted[i] = flags[i] != 0 ? 0 : 1;
-    session.change_selection(name, {flips_to(element, flags, wanted)});
-  } else if (name == "select-grow" || name == "select-shrink") {
-    const Element element = args.has("element") ? element_argument(args) : session.element_;
-    const auto rings = static_cast<int>(args.integer_or("rings", 1, 1000, 1));
-    args.done();
-    session.commit_deformation();
-    session.finish_sweep();
-    const std::vector<uint8_t>& flags = session.selection_.of(element);
-    std::vector<uint8_t> wanted = flags;
-    const bool grow = name == "select-grow";
-    const MeshAdjacency& adjacency = session.adjacency_;
-    // Neighbours: vertices joined by an edge; edges and faces sharing a vertex.
-    auto vertices_of = [&](uint32_t i, std::vector<uint32_t>& out) {
-      out.clear();
-      if (element == Element::vertex) {
-        out.push_back(i);
-      } else if (element == Element::face) {
-        out.assign(adjacency.face_vertices.begin() + adjacency.face_offsets[i],
-                   adjacency.face_vertices.begin() + adjacency.face_offsets[i + 1]);
-      } else {
-        const auto halfedge = mesh.halfedge_handle(mesh.edge_handle(static_cast<int>(i)), 0);
-        out = {static_cast<uint32_t>(mesh.from_vertex_handle(halfedge).idx()),
-               static_cast<uint32_t>(mesh.to_vertex_handle(halfedge).idx())};
-      }
-    };
-    auto elements_at = [&](uint32_t v, std::vector<uint32_t>& out) {
-      out.clear();
-      if (element == Element::vertex) {
-        out.assign(adjacency.neighbours.begin() + adjacency.neighbour_offsets[v],
-                   adjacency.neighbours.begin() + adjacency.neighbour_offsets[v + 1]);
-      } else if (element == Element::face) {
-        out.assign(adjacency.vertex_faces.begin() + adjacency.vertex_face_offsets[v],
-                   adjacency.vertex_faces.begin() + adjacency.vertex_face_offsets[v + 1]);
-      } else {
-        for (const auto halfedge : mesh.voh_range(mesh.vertex_handle(static_cast<int>(v))))
-          out.push_back(static_cast<uint32_t>(mesh.edge_handle(halfedge).idx()));
-      }
-    };
-    std::vector<uint32_t> corners;
-    std::vector<uint32_t> around;
-    for (int ring = 0; ring < rings; ++ring) {
-      const std::vector<uint8_t> current = wanted;
-      for (uint32_t i = 0; i < current.size(); ++i) {
-        if (current[i] == 0) continue;
-        // Growing: a selected element selects its neighbours. Shrinking: a selected element
-        // with an unselected neighbour is dropped.
-        vertices_of(i, corners);
-        for (const uint32_t v : corners) {
-          elements_at(v, around);
-          for (const uint32_t j : around) {
-            if (grow)
-              wanted[j] = 1;
-            else if (current[j] == 0)
-              wanted[i] = 0;
-          }
+  };
+  std::vector<uint32_t> corners;
+  std::vector<uint32_t> around;
+  for (int ring = 0; ring < rings; ++ring) {
+    const std::vector<uint8_t> current = wanted;
+    for (uint32_t i = 0; i < current.size(); ++i) {
+      if (current[i] == 0) continue;
+      vertices_of(i, corners);
+      for (const uint32_t v : corners) {
+        elements_at(v, around);
+        for (const uint32_t j : around) {
+          if (grow)
+            wanted[j] = 1;
+          else if (current[j] == 0)
+            wanted[i] = 0;
         }
       }
     }
-    session.change_selection(name, {flips_to(element, flags, wanted)});
-  } else if (name == "deform") {
-    const auto apex = static_cast<uint32_t>(
-        args.integer("apex", 0, std::max<int64_t>(0, static_cast<int64_t>(vertex_count) - 1)));
-    const glm::dvec3 offset = args.vector3("offset");
-    args.done();
-    if (vertex_count == 0) throw Refusal{"cmd deform: the mesh has no vertices"};
-    if (!session.deformation_ || session.deformation_->apex != apex)
-      session.begin_deformation_at(apex);
-    session.set_offset(offset);
-  } else if (name == "commit") {
-    args.done();
-    session.commit_deformation();
-  } else if (name == "cancel") {
-    args.done();
-    session.cancel_deformation();
-    session.first_ray_.reset();
-  } else if (name == "undo") {
-    args.done();
-    session.undo();
-  } else if (name == "redo") {
-    args.done();
-    session.redo();
-  } else if (name == "pivot") {
-    const glm::dvec3 point = args.vector3("point");
-    args.done();
-    set_pivot(glm::dvec3(session.chain_.node * session.chain_.model * glm::dvec4(point, 1.0)),
-              session.chain_);
-  } else if (name == "polygonize") {
-    const std::vector<uint32_t> vertices = args.indices("vertices", vertex_count, "vertex");
-    args.done();
-    MeshDiff diff;
-    if (std::string error = polygonize(session.adjacency_, vertices, diff); !error.empty())
-      throw Refusal{"polygonize: " + error};
-    session.commit_deformation();
-    // The order the user gave first; the reverse if only that matches the neighbours' winding.
+  }
+  session.change_selection(label, {flips_to(element, flags, wanted)});
+}
+
+void select_grow(Session& session, Arguments& args) {
+  grow_or_shrink(session, args, "select-grow", true);
+}
+
+void select_shrink(Session& session, Arguments& args) {
+  grow_or_shrink(session, args, "select-shrink", false);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Deformation, pivot and history
+
+void deform(Session& session, Arguments& args) {
+  const size_t vertex_count = session.mesh().n_vertices();
+  const auto apex = static_cast<uint32_t>(
+      args.integer("apex", 0, std::max<int64_t>(0, static_cast<int64_t>(vertex_count) - 1)));
+  const glm::dvec3 offset = args.point("offset");
+  args.done();
+  if (vertex_count == 0) throw Refusal{"cmd deform: the mesh has no vertices"};
+  session.deform(apex, offset);
+}
+
+// The commands that take no argument and do one thing: commit, cancel, undo, redo.
+template <void (Session::*action)()>
+void without_arguments(Session& session, Arguments& args) {
+  args.done();
+  (session.*action)();
+}
+
+void pivot(Session& session, Arguments& args) {
+  const glm::dvec3 point = args.point("point");
+  args.done();
+  session.place_pivot(point);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Topology
+
+std::vector<uint32_t> selected_vertices(const Session& session) {
+  return selected_indices(session.selection().vertices);
+}
+
+void polygonize_vertices(Session& session, Arguments& args) {
+  const std::vector<uint32_t> vertices = args.indices("vertices", session.mesh().n_vertices());
+  args.done();
+  MeshDiff diff;
+  if (std::string error = polygonize(session.adjacency(), vertices, diff); !error.empty())
+    throw Refusal{"polygonize: " + error};
+  session.commit_deformation();
+  // The order the user gave first; the reverse if only that matches the neighbours' winding.
+  try {
+    session.edit_topology("polygonize", diff);
+  } catch (const Refusal& refusal) {
+    std::vector<uint32_t> reversed(vertices.rbegin(), vertices.rend());
+    polygonize(session.adjacency(), reversed, diff);
     try {
       session.edit_topology("polygonize", diff);
-    } catch (const Refusal& refusal) {
-      std::vector<uint32_t> reversed(vertices.rbegin(), vertices.rend());
-      polygonize(session.adjacency_, reversed, diff);
-      try {
-        session.edit_topology("polygonize", diff);
-      } catch (const Refusal&) {
-        throw refusal;
-      }
+    } catch (const Refusal&) {
+      throw refusal;
     }
-  } else if (name == "fill-hole") {
-    args.done();
-    session.commit_deformation();
-    MeshDiff diff;
-    std::vector<uint8_t> flags(vertex_count, 0);
-    for (const uint32_t v : session.deformation_vertices())
-      flags[v] = 1;
-    if (std::string error = fill_holes(mesh, flags, diff); !error.empty())
-      throw Refusal{"fill-hole: " + error};
-    session.edit_topology("fill hole", std::move(diff));
-  } else if (name == "split-edge") {
-    std::vector<std::pair<uint32_t, uint32_t>> edges =
-        args.has("edges") ? args.vertex_pairs("edges", vertex_count) : selected_vertex_pairs();
-    args.done();
-    if (edges.empty() && selected_vertices().size() == 2)
-      edges.emplace_back(selected_vertices()[0], selected_vertices()[1]);
-    MeshDiff diff;
-    if (std::string error = split_edges(mesh, session.adjacency_, edges, diff); !error.empty())
-      throw Refusal{"split-edge: " + error};
-    session.edit_topology("split edge", std::move(diff));
-  } else if (name == "split-face") {
-    std::vector<uint32_t> ends = args.has("vertices")
-                                     ? args.indices("vertices", vertex_count, "vertex")
-                                     : selected_vertices();
-    args.done();
-    if (ends.size() != 2) throw Refusal{"split-face: select exactly two vertices of one face"};
-    MeshDiff diff;
-    if (std::string error = split_face(session.adjacency_, ends[0], ends[1], diff); !error.empty())
-      throw Refusal{"split-face: " + error};
-    session.edit_topology("split face", std::move(diff));
-  } else if (name == "delete") {
-    args.done();
-    session.commit_deformation();
-    MeshDiff diff;
-    if (std::string error = delete_elements(mesh, session.adjacency_, session.selection_, diff);
-        !error.empty())
-      throw Refusal{"delete: " + error};
-    session.edit_topology("delete", std::move(diff));
-  } else if (name == "merge") {
-    const std::vector<uint32_t> vertices = args.has("vertices")
-                                               ? args.indices("vertices", vertex_count, "vertex")
-                                               : selected_vertices();
-    args.done();
-    session.commit_deformation();
-    MeshDiff diff;
-    if (std::string error = merge_vertices(mesh, session.adjacency_, vertices, diff);
-        !error.empty())
-      throw Refusal{"merge: " + error};
-    session.edit_topology("merge", std::move(diff));
-  } else if (name == "navigation") {
-    MotionSettings& motion = session.motion_;
-    motion.translation_gain = args.number_or("translation-gain", 0.0, 1.0, motion.translation_gain);
-    motion.rotation_gain = args.number_or("rotation-gain", 0.0, 1.0, motion.rotation_gain);
-    motion.translation_locked = args.boolean_or("translation-lock", motion.translation_locked);
-    motion.rotation_locked = args.boolean_or("rotation-lock", motion.rotation_locked);
-    motion.dominant_axis = args.boolean_or("dominant-axis", motion.dominant_axis);
-    args.done();
-  } else if (name == "projection") {
-    Projection& projection = session.chain_.projection;
-    if (args.has("kind"))
-      projection.kind =
-          args.choice<ProjectionKind>("kind", {{"perspective", ProjectionKind::perspective},
-                                               {"orthographic", ProjectionKind::orthographic}});
-    projection.vertical_fov =
-        glm::radians(args.number_or("fov", 1.0, 170.0, glm::degrees(projection.vertical_fov)));
-    projection.half_height = args.number_or("half-height", 1e-6, 1e6, projection.half_height);
-    args.done();
-  } else if (name == "view") {
-    ViewSettings& view = session.view_;
-    if (args.has("stereo"))
-      view.stereo = args.choice<StereoMode>("stereo", {{"off", StereoMode::off},
-                                                       {"anaglyph", StereoMode::anaglyph},
-                                                       {"side-by-side", StereoMode::side_by_side}});
-    view.eye_separation =
-        args.number_or("eye-separation", 0.0, kMaxEyeSeparation, view.eye_separation);
-    if (args.has("shading"))
-      view.shading =
-          args.choice<Shading>("shading", {{"smooth", Shading::smooth}, {"flat", Shading::flat}});
-    if (args.has("lighting"))
-      view.lighting = args.choice<Lighting>(
-          "lighting", {{"headlight", Lighting::headlight}, {"matcap", Lighting::matcap}});
-    view.wireframe = args.boolean_or("wireframe", view.wireframe);
-    view.show_selection = args.boolean_or("selection", view.show_selection);
-    view.show_deformation = args.boolean_or("deformation", view.show_deformation);
-    view.show_pivot = args.boolean_or("pivot", view.show_pivot);
-    args.done();
-  } else if (name == "reset-view") {
-    args.done();
-    session.run_action(ButtonAction::reset_view);
-  } else if (name == "bind-button") {
-    const auto button = args.integer("button", 1, input::ButtonSet::kMaxButton);
-    const ButtonAction action =
-        args.choice<ButtonAction>("action", {{"none", ButtonAction::none},
-                                             {"dominant-axis", ButtonAction::dominant_axis},
-                                             {"translation-lock", ButtonAction::translation_lock},
-                                             {"rotation-lock", ButtonAction::rotation_lock},
-                                             {"reset-view", ButtonAction::reset_view},
-                                             {"commit", ButtonAction::commit},
-                                             {"undo", ButtonAction::undo},
-                                             {"redo", ButtonAction::redo}});
-    args.done();
-    session.button_actions_[static_cast<size_t>(button - 1)] = action;
-  } else {
-    throw Failure{"unknown command \"" + name + "\""};
   }
+}
+
+void fill_hole(Session& session, Arguments& args) {
+  args.done();
+  session.commit_deformation();
+  MeshDiff diff;
+  std::vector<uint8_t> flags(session.mesh().n_vertices(), 0);
+  for (const uint32_t v : session.deformation_vertices())
+    flags[v] = 1;
+  if (std::string error = fill_holes(session.mesh(), flags, diff); !error.empty())
+    throw Refusal{"fill-hole: " + error};
+  session.edit_topology("fill hole", std::move(diff));
+}
+
+void split_edge(Session& session, Arguments& args) {
+  const Mesh& mesh = session.mesh();
+  std::vector<std::pair<uint32_t, uint32_t>> edges;
+  if (args.has("edges")) {
+    edges = args.vertex_pairs("edges", mesh.n_vertices());
+  } else {
+    for (const uint32_t e : selected_indices(session.selection().edges)) {
+      const auto halfedge = mesh.halfedge_handle(mesh.edge_handle(static_cast<int>(e)), 0);
+      edges.emplace_back(mesh.from_vertex_handle(halfedge).idx(),
+                         mesh.to_vertex_handle(halfedge).idx());
+    }
+  }
+  args.done();
+  if (const std::vector<uint32_t> selected = selected_vertices(session);
+      edges.empty() && selected.size() == 2)
+    edges.emplace_back(selected[0], selected[1]);
+  MeshDiff diff;
+  if (std::string error = split_edges(mesh, session.adjacency(), edges, diff); !error.empty())
+    throw Refusal{"split-edge: " + error};
+  session.edit_topology("split edge", std::move(diff));
+}
+
+void split_face_between(Session& session, Arguments& args) {
+  std::vector<uint32_t> ends = args.has("vertices")
+                                   ? args.indices("vertices", session.mesh().n_vertices())
+                                   : selected_vertices(session);
+  args.done();
+  if (ends.size() != 2) throw Refusal{"split-face: select exactly two vertices of one face"};
+  MeshDiff diff;
+  if (std::string error = split_face(session.adjacency(), ends[0], ends[1], diff); !error.empty())
+    throw Refusal{"split-face: " + error};
+  session.edit_topology("split face", std::move(diff));
+}
+
+void delete_selection(Session& session, Arguments& args) {
+  args.done();
+  session.commit_deformation();
+  MeshDiff diff;
+  if (std::string error =
+          delete_elements(session.mesh(), session.adjacency(), session.selection(), diff);
+      !error.empty())
+    throw Refusal{"delete: " + error};
+  session.edit_topology("delete", std::move(diff));
+}
+
+void merge(Session& session, Arguments& args) {
+  const std::vector<uint32_t> vertices = args.has("vertices")
+                                             ? args.indices("vertices", session.mesh().n_vertices())
+                                             : selected_vertices(session);
+  args.done();
+  session.commit_deformation();
+  MeshDiff diff;
+  if (std::string error = merge_vertices(session.mesh(), session.adjacency(), vertices, diff);
+      !error.empty())
+    throw Refusal{"merge: " + error};
+  session.edit_topology("merge", std::move(diff));
+}
+
+}  // namespace
+
+const std::vector<SessionCommand>& session_commands() {
+  using enum ArgumentKind;
+  static const std::vector<SessionCommand> commands = {
+      {"primitive",
+       primitive,
+       {choice_of("shape", kShapes, kRequired, ChoiceWording::listed), integer_in("rings", 1, 2048),
+        integer_in("segments", 1, 4096), integer_in("level", 0, 9),
+        integer_in("frequency", 1, 700)}},
+      {"load", load, {of_kind("path", text, kRequired)}},
+      {"save", save, {of_kind("path", text, kRequired), of_kind("binary", boolean)}},
+      {"tool", tool, {choice_of("tool", kToolNames, kRequired)}},
+      {"falloff",
+       falloff,
+       {choice_of("falloff", spellings(kFalloffs, falloff_name), kRequired,
+                  ChoiceWording::unknown_value)}},
+      {"mirror",
+       mirror,
+       {choice_of("axis", spellings(kMirrorAxes), kOptional, ChoiceWording::listed),
+        of_kind("normal", point), number_in("offset", -1e9, 1e9)}},
+      {"element", element, {element_spec(kRequired)}},
+      {"sweep",
+       sweep,
+       {choice_of("mode", spellings(kSweepModes)), choice_of("visibility", spellings(kVisibleOnly)),
+        number_in("radius", 0.5, 1000.0)}},
+      {"navigation",
+       navigation,
+       {number_in("translation-gain", 0.0, 1.0), number_in("rotation-gain", 0.0, 1.0),
+        of_kind("translation-lock", boolean), of_kind("rotation-lock", boolean),
+        of_kind("dominant-axis", boolean)}},
+      {"projection",
+       projection,
+       {choice_of("kind", spellings(kProjectionKinds)), number_in("fov", 1.0, 170.0),
+        number_in("half-height", 1e-6, 1e6)}},
+      {"view",
+       view,
+       {choice_of("stereo", spellings(kStereoModes)),
+        number_in("eye-separation", 0.0, kMaxEyeSeparation),
+        choice_of("shading", spellings(kShadings)), choice_of("lighting", spellings(kLightings)),
+        of_kind("wireframe", boolean), of_kind("selection", boolean),
+        of_kind("deformation", boolean), of_kind("pivot", boolean)}},
+      {"reset-view", reset_view, {}},
+      {"bind-button",
+       bind_button,
+       {integer_in("button", 1, input::ButtonSet::kMaxButton, kRequired),
+        choice_of("action", spellings(kButtonActions), kRequired)}},
+      {"select",
+       select_listed,
+       {of_kind("vertices", vertices), of_kind("faces", faces), of_kind("edges", vertex_pairs),
+        choice_of("mode", {"set", "add", "remove"}, kOptional, ChoiceWording::listed)}},
+      {"select-all", select_all, {element_spec()}},
+      {"select-none", select_none, {element_spec()}},
+      {"select-invert", select_invert, {element_spec()}},
+      {"select-grow", select_grow, {element_spec(), integer_in("rings", 1, 1000)}},
+      {"select-shrink", select_shrink, {element_spec(), integer_in("rings", 1, 1000)}},
+      {"deform",
+       deform,
+       {integer_in("apex", 0, std::numeric_limits<uint32_t>::max(), kRequired),
+        of_kind("offset", point, kRequired)}},
+      {"commit", without_arguments<&Session::commit_deformation>, {}},
+      {"cancel", without_arguments<&Session::cancel>, {}},
+      {"undo", without_arguments<&Session::undo>, {}},
+      {"redo", without_arguments<&Session::redo>, {}},
+      {"pivot", pivot, {of_kind("point", point, kRequired)}},
+      {"polygonize", polygonize_vertices, {of_kind("vertices", vertices, kRequired)}},
+      {"fill-hole", fill_hole, {}},
+      {"split-edge", split_edge, {of_kind("edges", vertex_pairs)}},
+      {"split-face", split_face_between, {of_kind("vertices", vertices)}},
+      {"delete", delete_selection, {}},
+      {"merge", merge, {of_kind("vertices", vertices)}},
+  };
+  return commands;
+}
+
+void run_session_command(Session& session, const CommandEvent& command) {
+  for (const SessionCommand& row : session_commands()) {
+    if (row.name != command.name) continue;
+    Arguments arguments(command, row.arguments);
+    row.run(session, arguments);
+    return;
+  }
+  throw Failure{"unknown command \"" + command.name + "\""};
+}
+
+nlohmann::json session_command_listing() {
+  nlohmann::json listing = nlohmann::json::array();
+  for (const SessionCommand& row : session_commands()) {
+    nlohmann::json arguments = nlohmann::json::array();
+    for (const ArgumentSpec& spec : row.arguments)
+      arguments.push_back(argument_listing(spec));
+    listing.push_back({{"name", row.name}, {"arguments", arguments}});
+  }
+  return listing;
 }
 
 }  // namespace ballmouse::sculpt

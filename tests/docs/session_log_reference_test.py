@@ -1,10 +1,11 @@
 #!/usr/bin/env python3
 """The session-log reference of docs/sculpting.md §8 against the program: every event the parser
-knows (host/sculpt/session_event.cpp) and every command it runs (host/sculpt/session_commands.cpp)
-has a row in the reference's tables and appears in one of its examples, and every example (each
-fenced ```jsonl block) replays with `ballmouse-sculpt --headless --replay` exit 0 and nothing
-refused. The names are read from the parser's own source, so a new command without its
-documentation fails here."""
+knows (host/sculpt/session_event.cpp) and every command it runs (the command table, as
+`ballmouse-sculpt --list-session-commands` prints it) has a row in the reference's tables and
+appears in one of its examples; each command's row names exactly the arguments of its spec and
+only choices the spec lists; and every example (each fenced ```jsonl block) replays with
+`ballmouse-sculpt --headless --replay` exit 0 and nothing refused. A new command or argument
+without its documentation fails here."""
 import argparse
 import json
 import pathlib
@@ -30,13 +31,24 @@ def reference_section(doc):
     return match.group(0) if match else ""
 
 
-def table_names(text):
-    """Every `name` in the first column of a table row."""
-    names = set()
+def table_rows(text):
+    """Each table row as (the `names` of its first column, the `words` of its second)."""
+    rows = []
     for line in text.splitlines():
         if line.startswith("| "):
-            names.update(re.findall(r"`([a-z-]+)`", line.split("|")[1]))
-    return names
+            cells = line.split("|")
+            rows.append((set(re.findall(r"`([a-z-]+)`", cells[1])),
+                         set(re.findall(r"`([a-z-]+)`", cells[2]))))
+    return rows
+
+
+def command_table(program, env):
+    """{command: [argument, ...]} from the program's own listing."""
+    result = subprocess.run([program, "--list-session-commands"], capture_output=True, text=True,
+                            env=env, timeout=60)
+    if result.returncode != 0:
+        raise SystemExit(f"--list-session-commands: exit {result.returncode}, {result.stderr}")
+    return {command["name"]: command["arguments"] for command in json.loads(result.stdout)}
 
 
 def main():
@@ -46,8 +58,12 @@ def main():
     args = parser.parse_args()
     root = pathlib.Path(args.root)
     check = Checks()
+    work = pathlib.Path(tempfile.mkdtemp(prefix="ballmouse-session-reference-"))
+    env = {"PATH": "/usr/bin:/bin", "HOME": str(work / "home"),
+           "XDG_CONFIG_HOME": str(work / "config"), "XDG_STATE_HOME": str(work / "state")}
     events = names_in_source(root / "host/sculpt/session_event.cpp", "kind")
-    commands = names_in_source(root / "host/sculpt/session_commands.cpp", "name")
+    table = command_table(args.program, env)
+    commands = sorted(table)
     check(len(events) >= 9, f"the parser's events: only {events} found")
     check(len(commands) >= 30, f"the parser's commands: only {commands} found")
 
@@ -64,7 +80,8 @@ def main():
                 check(False, f"example line {line!r} is not JSON: {error}")
     example_events = {line.get("ev") for line in lines}
     example_commands = {line.get("name") for line in lines if line.get("ev") == "cmd"}
-    documented = table_names(reference)
+    rows = table_rows(reference)
+    documented = set().union(*(names for names, _ in rows))
     for kind, names, used in [("event", events, example_events),
                               ("command", commands, example_commands)]:
         for name in names:
@@ -73,9 +90,17 @@ def main():
     for name in sorted((example_events - set(events)) | (example_commands - set(commands))):
         check(False, f"the examples use {name!r}, which the parser does not know")
 
-    work = pathlib.Path(tempfile.mkdtemp(prefix="ballmouse-session-reference-"))
-    env = {"PATH": "/usr/bin:/bin", "HOME": str(work / "home"),
-           "XDG_CONFIG_HOME": str(work / "config"), "XDG_STATE_HOME": str(work / "state")}
+    # The arguments column of a command's row against the command's spec: every argument is
+    # named, and every other word is a choice of one (or a command of the row, "`element` as
+    # above" aside, the names in the first column may recur).
+    for names, words in rows:
+        for name in sorted(names & set(commands)):
+            arguments = {argument["name"] for argument in table[name]}
+            choices = {choice for argument in table[name] for choice in argument.get("choices", [])}
+            check(arguments <= words, f"command {name}: its row does not name "
+                  f"{sorted(arguments - words)}")
+            check(words <= arguments | choices | names, f"command {name}: its row names "
+                  f"{sorted(words - arguments - choices - names)}, which its spec does not list")
     mesh = work / "octahedron.obj"
     shutil.copy(root / "tests/sculpt/data/octahedron.obj", mesh)
 

@@ -4,9 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
+#include <set>
 
 #include "host/sculpt/deformation.h"
+#include "host/sculpt/session_commands.h"
 #include "tests/sculpt/sculpt_test_support.h"
 
 namespace ballmouse::sculpt {
@@ -52,6 +55,37 @@ TEST(SessionCommands, BadCommandsSayWhichArgumentIsWrong) {
   // Nothing of that touched the document.
   EXPECT_EQ(session.history().undo_count(), 0u);
   EXPECT_EQ(session.tool(), Tool::navigate);
+}
+
+TEST(SessionCommands, TheTableGivesTheErrorTextsAndTheListing) {
+  Session session;
+  // A choice's refusal lists the spec's choices, in the spec's order.
+  expect_failure(session, R"({"ev":"cmd","name":"element","element":"corner"})",
+                 "cmd element: \"element\" must be vertex, edge or face (not \"corner\")");
+  expect_failure(session, R"({"ev":"cmd","name":"sweep","radius":0.1})",
+                 "cmd sweep: \"radius\" must be a number from 0.500000 to 1000.000000");
+  expect_failure(session, R"({"ev":"cmd","name":"commit","now":true})",
+                 "cmd commit: unknown argument \"now\"");
+
+  const nlohmann::json listing = session_command_listing();
+  ASSERT_EQ(listing.size(), session_commands().size());
+  std::set<std::string> names;
+  for (const nlohmann::json& command : listing)
+    names.insert(command.at("name").get<std::string>());
+  EXPECT_EQ(names.size(), listing.size()) << "a command is listed twice";
+  const auto primitive = std::find_if(listing.begin(), listing.end(), [](const auto& command) {
+    return command.at("name") == "primitive";
+  });
+  ASSERT_NE(primitive, listing.end());
+  const nlohmann::json& shape = primitive->at("arguments").at(0);
+  EXPECT_EQ(shape.at("name"), "shape");
+  EXPECT_TRUE(shape.at("required").get<bool>());
+  EXPECT_EQ(shape.at("choices"),
+            nlohmann::json({"uvsphere", "icosphere", "cylinder", "cube", "grid"}));
+  const nlohmann::json& level = primitive->at("arguments").at(3);
+  EXPECT_EQ(level.at("name"), "level");
+  EXPECT_EQ(level.at("min"), 0);
+  EXPECT_EQ(level.at("max"), 9);
 }
 
 TEST(SessionCommands, SettingsCommands) {
