@@ -1,9 +1,7 @@
 # ballmouse-sculpt: the sculptor. The headless path (replay a session log, save the result) and,
 # with BALLMOUSE_GUI, the window; render/ is the OpenGL layer under it and ui/ its interface.
-if(BALLMOUSE_GUI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt)
+if(BALLMOUSE_GUI)
   add_subdirectory(render)
-endif()
-if(BALLMOUSE_GUI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ui/CMakeLists.txt)
   add_subdirectory(ui)
 endif()
 
@@ -19,7 +17,7 @@ list(REMOVE_ITEM BALLMOUSE_SCULPT_GUI_SOURCES ${BALLMOUSE_SCULPT_HEADLESS_SOURCE
 if(NOT BALLMOUSE_GUI)
   add_executable(ballmouse-sculpt ${BALLMOUSE_SCULPT_HEADLESS_SOURCES}
                                   ${CMAKE_CURRENT_SOURCE_DIR}/no_window.cpp)
-  target_link_libraries(ballmouse-sculpt PRIVATE ballmouse_sculpt ballmouse_cli)
+  target_link_libraries(ballmouse-sculpt PRIVATE ballmouse_sculpt ballmouse_input ballmouse_cli)
   return()
 endif()
 

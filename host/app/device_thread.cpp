@@ -1,7 +1,5 @@
 #include "host/app/device_thread.h"
 
-#include <GLFW/glfw3.h>
-
 namespace ballmouse::app {
 namespace {
 
@@ -10,8 +8,8 @@ constexpr std::chrono::milliseconds kStopLatency{100};
 
 }  // namespace
 
-DeviceThread::DeviceThread(std::unique_ptr<input::Source> source)
-    : source_(std::move(source)), thread_([this] { read(); }) {}
+DeviceThread::DeviceThread(std::unique_ptr<input::Source> source, std::function<void()> wake)
+    : source_(std::move(source)), wake_(std::move(wake)), thread_([this] { read(); }) {}
 
 DeviceThread::~DeviceThread() {
   stopping_ = true;
@@ -37,7 +35,7 @@ void DeviceThread::read() {
                       std::make_move_iterator(batch.end()));
     }
     batch.clear();
-    glfwPostEmptyEvent();
+    wake_();
   }
 }
 

@@ -134,7 +134,7 @@ bool SculptorApp::start(std::string& error) {
   if (device_source_) {
     device_status_.description = device_source_->describe();
     device_status_.message = "waiting for the device";
-    device_ = std::make_unique<DeviceThread>(std::move(device_source_));
+    device_ = std::make_unique<DeviceThread>(std::move(device_source_), glfwPostEmptyEvent);
   } else {
     device_status_.message = "no 6-DOF device: navigate with the mouse";
   }

@@ -2,8 +2,8 @@
 
 #include <charconv>
 
+#include "host/input/source_options.h"
 #include "host/sculpt/view_settings.h"
-#include "host/tools/source_options.h"
 
 namespace ballmouse::app {
 namespace {
@@ -15,7 +15,7 @@ bool parse_dimension(std::string_view text, int& value) {
 
 void add_device_options(CLI::App& command, SculptorOptions& options) {
   const std::vector<CLI::Option*> devices =
-      add_source_options(command, options.device, "--device-recording");
+      input::add_source_options(command, options.device, "--device-recording");
   CLI::Option* none =
       command.add_flag("--no-device", options.no_device, "Use no 6-DOF device, only the mouse");
   for (CLI::Option* device : devices)

@@ -1,13 +1,13 @@
-# The command line both programs share (device options, exit statuses, --version) is a library
-# that ballmouse-sculpt links too.
+# The command line both programs share (exit statuses, --version) is a library that
+# ballmouse-sculpt links too; the device options are host/input's.
 set(version_source ${CMAKE_CURRENT_BINARY_DIR}/version_info.cpp)
 add_custom_target(ballmouse_version_info
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DVERSION=${PROJECT_VERSION}
           -DOUTPUT=${version_source} -P ${PROJECT_SOURCE_DIR}/cmake/write_version.cmake
   BYPRODUCTS ${version_source}
   COMMENT "Version: ${PROJECT_VERSION} and the git description")
-set(BALLMOUSE_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/source_options.cpp
-    ${CMAKE_CURRENT_SOURCE_DIR}/command_line.cpp ${CMAKE_CURRENT_SOURCE_DIR}/version.cpp)
+set(BALLMOUSE_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/command_line.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/version.cpp)
 add_library(ballmouse_cli STATIC ${BALLMOUSE_CLI_SOURCES} ${version_source})
 add_dependencies(ballmouse_cli ballmouse_version_info)
 target_include_directories(ballmouse_cli PUBLIC ${PROJECT_SOURCE_DIR})

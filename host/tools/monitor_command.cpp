@@ -21,8 +21,8 @@
 #include "host/input/mapping_file.h"
 #include "host/input/open_source.h"
 #include "host/input/recording.h"
+#include "host/input/source_options.h"
 #include "monitor_view.h"
-#include "source_options.h"
 #include "stop_signal.h"
 
 namespace ballmouse {
@@ -156,7 +156,7 @@ void add_monitor_command(CLI::App& app, int& exit_code) {
       "monitor",
       "Show what a 6-DOF device sends, live (default: the first HID 6-DOF device, "
       "else spacenavd)");
-  add_source_options(*command, options->choice);
+  input::add_source_options(*command, options->choice);
   command->add_flag("--json", options->json,
                     "Print each event as a JSON line in the schema of `ballmouse decode`, with "
                     "\"t\" (seconds since the start) in front: a recording");

@@ -17,7 +17,7 @@
 #include "host/common/atomic_file.h"
 #include "host/input/open_source.h"
 #include "host/input/recording.h"
-#include "source_options.h"
+#include "host/input/source_options.h"
 #include "stop_signal.h"
 
 namespace ballmouse {
@@ -98,7 +98,7 @@ void add_record_command(CLI::App& app, int& exit_code) {
       "record", "Record what a 6-DOF device sends, for `ballmouse monitor --replay`");
   command->add_option("--out", options->out, "The recording to write (replaced when it ends)")
       ->required();
-  add_source_options(*command, options->choice);
+  input::add_source_options(*command, options->choice);
   command->add_option("--duration", options->duration, "Stop after this many seconds")
       ->check(positive_seconds());
   command->callback([options, &exit_code] { exit_code = run_record(*options); });

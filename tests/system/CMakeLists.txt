@@ -41,6 +41,6 @@ add_test(NAME system.spacenavd_differential
                  --workdir ${CMAKE_CURRENT_BINARY_DIR}/spacenavd)
 set_tests_properties(system.spacenavd_differential PROPERTIES LABELS system TIMEOUT 120)
 
-if(BALLMOUSE_FIRMWARE AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/linux-usb/CMakeLists.txt)
+if(BALLMOUSE_FIRMWARE)
   add_subdirectory(linux-usb)
 endif()

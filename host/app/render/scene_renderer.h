@@ -12,21 +12,10 @@
 #include <memory>
 #include <string>
 
+#include "host/app/render/render_settings.h"
 #include "host/sculpt/session.h"
 
 namespace ballmouse::app {
-
-using sculpt::Lighting;
-using sculpt::Shading;
-using sculpt::StereoMode;
-
-// The session's view settings (cmd view) and the colours, which are the program's own.
-struct RenderSettings : sculpt::ViewSettings {
-  glm::vec3 background{0.16f, 0.17f, 0.19f};
-  glm::vec3 object_colour{0.80f, 0.72f, 0.64f};
-  glm::vec3 selection_colour{1.0f, 0.5f, 0.0f};  // drawn unlit, so pixels show it exactly
-  glm::vec3 wireframe_colour{0.08f, 0.08f, 0.10f};
-};
 
 // What the last draw() did, for the frame-time overlay and for tests of partial uploads.
 struct RenderStats {

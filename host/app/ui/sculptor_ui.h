@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "host/app/render/scene_renderer.h"
+#include "host/app/render/render_settings.h"
 #include "host/input/button_set.h"
 #include "host/sculpt/session.h"
 #include "host/sculpt/session_event.h"

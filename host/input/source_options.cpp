@@ -1,8 +1,8 @@
-#include "source_options.h"
+#include "host/input/source_options.h"
 
-namespace ballmouse {
+namespace ballmouse::input {
 
-std::vector<CLI::Option*> add_source_options(CLI::App& command, input::SourceChoice& choice,
+std::vector<CLI::Option*> add_source_options(CLI::App& command, SourceChoice& choice,
                                              const std::string& recording_option) {
   CLI::Option* hid =
       command.add_option("--hid", choice.hid_path, "Read this HID device (/dev/hidrawN)");
@@ -24,4 +24,4 @@ std::vector<CLI::Option*> add_source_options(CLI::App& command, input::SourceCho
   return {hid, serial, spacenav, recording};
 }
 
-}  // namespace ballmouse
+}  // namespace ballmouse::input
