@@ -2,8 +2,8 @@
 
 #include <charconv>
 
+#include "host/input/source_options.h"
 #include "host/sculpt/view_settings.h"
-#include "host/tools/source_options.h"
 
 namespace ballmouse::app {
 namespace {
@@ -15,7 +15,7 @@ bool parse_dimension(std::string_view text, int& value) {
 
 void add_device_options(CLI::App& command, SculptorOptions& options) {
   const std::vector<CLI::Option*> devices =
-      add_source_options(command, options.device, "--device-recording");
+      input::add_source_options(command, options.device, "--device-recording");
   CLI::Option* none =
       command.add_flag("--no-device", options.no_device, "Use no 6-DOF device, only the mouse");
   for (CLI::Option* device : devices)
@@ -207,6 +207,8 @@ void add_sculptor_options(CLI::App& command, SculptorOptions& options) {
                      "scripted runs)");
   command.add_flag("--restore", options.restore,
                    "Restore the work of a session that did not end cleanly, without asking");
+  command.add_flag("--list-session-commands", options.list_session_commands,
+                   "Print the session log's commands and their arguments as JSON and exit");
   // An option the chosen mode would ignore is a usage error, not a silent no-op.
   command.callback([&command, &options] {
     if (std::string problem = mode_problem(command, options); !problem.empty())
