@@ -7,9 +7,6 @@ find_library(SPNAV_LIBRARY spnav REQUIRED)
 find_path(SPNAV_INCLUDE_DIR spnav.h REQUIRED)
 
 file(GLOB BALLMOUSE_INPUT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-if(NOT BALLMOUSE_INPUT_SOURCES)
-  return()
-endif()
 add_library(ballmouse_input STATIC ${BALLMOUSE_INPUT_SOURCES})
 target_include_directories(ballmouse_input PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${SPNAV_INCLUDE_DIR})
 # hidapi is linked by the programs, not here, so tests can put the simulated bridge's

@@ -4,11 +4,8 @@
 find_package(glfw3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)  # stb_image, to read written PNGs back
-find_program(XVFB_RUN xvfb-run)
-if(NOT XVFB_RUN)
-  message(STATUS "xvfb-run not found: the render tests are not registered")
-  return()
-endif()
+# Without it the configuration fails (scripts/setup.sh installs it): a test never vanishes.
+find_program(XVFB_RUN xvfb-run REQUIRED)
 
 file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 foreach(source IN LISTS sources)
