@@ -2,74 +2,53 @@
 
 namespace ballmouse {
 
-namespace {
-
-void append(const EventBuffer& from, EventBuffer& to) {
-  for (uint8_t i = 0; i < from.count; ++i)
-    to.add(from.events[i].type) = from.events[i];
-}
-
-}  // namespace
-
 void AutoDecoder::reset() {
-  spaceball_.reset();
-  magellan_.reset();
-  spaceorb_.reset();
+  for (const FamilyRow& row : kFamilies)
+    flash_read (&row.decoder.reset)(decoders_);
+  row_ = nullptr;
   family_ = Family::unknown;
 }
 
 template <typename Step>
 void AutoDecoder::run(Step step, EventBuffer& out) {
-  switch (family_) {
-    case Family::spaceball:
-      step(spaceball_, out);
-      return;
-    case Family::magellan:
-      step(magellan_, out);
-      return;
-    case Family::spaceorb:
-      step(spaceorb_, out);
-      return;
-    case Family::unknown:
-      break;
+  if (row_ != nullptr) {
+    step(*row_, out);
+    return;
   }
-  EventBuffer spaceball_events, magellan_events, spaceorb_events;
-  step(spaceball_, spaceball_events);
-  step(magellan_, magellan_events);
-  step(spaceorb_, spaceorb_events);
-  // On a tie the order of 8.3 decides: spaceball, then magellan, then spaceorb.
-  if (spaceball_.completed_signature()) {
-    family_ = Family::spaceball;
-    append(spaceball_events, out);
-  } else if (magellan_.completed_signature()) {
-    family_ = Family::magellan;
-    append(magellan_events, out);
-  } else if (spaceorb_.completed_signature()) {
-    family_ = Family::spaceorb;
-    append(spaceorb_events, out);
+  // On a tie the order of 8.3, the table's, decides.
+  const FamilyRow* winner = nullptr;
+  EventBuffer winner_events;
+  for (const FamilyRow& row : kFamilies) {
+    EventBuffer events;
+    if (step(row, events) && winner == nullptr) {
+      winner = &row;
+      winner_events = events;
+    }
   }
+  if (winner == nullptr) return;
+  row_ = winner;
+  family_ = flash_read(&winner->family);
+  for (uint8_t i = 0; i < winner_events.count; ++i)
+    out.add(winner_events.events[i].type) = winner_events.events[i];
 }
 
 void AutoDecoder::feed(uint8_t byte, EventBuffer& out) {
-  run([byte](auto& decoder, EventBuffer& events) { decoder.feed(byte, events); }, out);
+  run(
+      [this, byte](const FamilyRow& row, EventBuffer& events) {
+        return flash_read(&row.decoder.feed)(decoders_, byte, events);
+      },
+      out);
 }
 
 void AutoDecoder::finish(EventBuffer& out) {
-  run([](auto& decoder, EventBuffer& events) { decoder.finish(events); }, out);
+  run([this](const FamilyRow& row,
+             EventBuffer& events) { return flash_read(&row.decoder.finish)(decoders_, events); },
+      out);
 }
 
 const DecoderStats& AutoDecoder::stats() const {
-  switch (family_) {
-    case Family::spaceball:
-      return spaceball_.stats();
-    case Family::magellan:
-      return magellan_.stats();
-    case Family::spaceorb:
-      return spaceorb_.stats();
-    case Family::unknown:
-      break;
-  }
-  return undecided_stats_;
+  if (row_ == nullptr) return undecided_stats_;
+  return flash_read(&row_->decoder.stats)(decoders_);
 }
 
 }  // namespace ballmouse

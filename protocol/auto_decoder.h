@@ -1,10 +1,8 @@
-// `--protocol auto`: runs the three family decoders side by side until one completes a
-// signature packet (docs/protocols.md §8.3), then follows that family alone.
+// `--protocol auto`: runs every family's decoder (protocol/families.h) side by side until one
+// completes a signature packet (docs/protocols.md §8.3), then follows that family alone.
 #pragma once
 
-#include "magellan_decoder.h"
-#include "spaceball_decoder.h"
-#include "spaceorb_decoder.h"
+#include "families.h"
 
 namespace ballmouse {
 
@@ -19,13 +17,13 @@ class AutoDecoder {
   const DecoderStats& stats() const;
 
  private:
-  // Applies step(decoder, events) to the winner, or to all three while undecided.
+  // Applies step(row, events) to the winner's row, or to every row while undecided; a step
+  // returns true when its decoder completed a signature packet.
   template <typename Step>
   void run(Step step, EventBuffer& out);
 
-  SpaceballDecoder spaceball_;
-  MagellanDecoder magellan_;
-  SpaceOrbDecoder spaceorb_;
+  FamilyDecoders decoders_;
+  const FamilyRow* row_ = nullptr;  // of the winner
   Family family_ = Family::unknown;
   DecoderStats undecided_stats_ = {};
 };

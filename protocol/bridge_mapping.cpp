@@ -54,18 +54,10 @@ void keep_dominant_axis(int16_t hid_axes[kAxisCount]) {
 }  // namespace
 
 AxisScale native_axis_scale(Family family, int canonical_axis) {
-  const bool rotation = canonical_axis >= kFirstRotationAxis;
-  switch (family) {
-    case Family::spaceball:
-      return rotation ? AxisScale{7, 5} : AxisScale{2867, 16};
-    case Family::magellan:
-      return AxisScale{7, 3};
-    case Family::spaceorb:
-      return AxisScale{353, 9};
-    case Family::unknown:
-      break;
-  }
-  return AxisScale{1, 0};
+  const FamilyRow* row = family_row(family);
+  if (row == nullptr) return AxisScale{1, 0};
+  return flash_read(canonical_axis >= kFirstRotationAxis ? &row->rotation_scale
+                                                         : &row->translation_scale);
 }
 
 void map_motion(const BridgeSettings& settings, Family family, const int16_t canonical[kAxisCount],

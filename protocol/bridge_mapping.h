@@ -24,18 +24,13 @@
 
 #include "bridge_settings.h"
 #include "event.h"
+#include "families.h"
 #include "hid_reports.h"
 
 namespace ballmouse {
 
-// HID value = native value * multiplier / 2^shift, rounded, before clamping.
-struct AxisScale {
-  uint16_t multiplier;
-  uint8_t shift;
-};
-
-// The scale for canonical axis 0-5 (tx..rz) of a family, chosen so the end of the family's
-// native range (docs/protocols.md) lands on 350:
+// The scale for canonical axis 0-5 (tx..rz) of a family, from its row in protocol/families.h,
+// chosen so the end of the family's native range (docs/protocols.md) lands on 350:
 //
 // | family               | axes        | native end            | scale       | native end gives |
 // |----------------------|-------------|-----------------------|-------------|------------------|

@@ -34,4 +34,25 @@ inline uint8_t flash_byte(const uint8_t* address) {
 #endif
 }
 
+// One field of a flash table, copied out. The one- and two-byte fields (flags, enums, pointers)
+// take a single LPM load each rather than a call.
+template <typename T>
+inline T flash_read(const T* address) {
+  T value;
+#if defined(__AVR__)
+  if (sizeof value == 1) {
+    const uint8_t byte = pgm_read_byte(address);
+    memcpy(&value, &byte, 1);
+  } else if (sizeof value == 2) {
+    const uint16_t word = pgm_read_word(address);
+    memcpy(&value, &word, 2);
+  } else {
+    memcpy_P(&value, address, sizeof value);
+  }
+#else
+  memcpy(&value, address, sizeof value);
+#endif
+  return value;
+}
+
 }  // namespace ballmouse

@@ -1,8 +1,7 @@
 #include "initializer.h"
 
-#include "magellan_commands.h"
+#include "families.h"
 #include "spaceball_commands.h"
-#include "spaceorb_commands.h"
 
 namespace ballmouse {
 
@@ -59,17 +58,9 @@ void Initializer::on_event(const Event& event, uint32_t now_ms) {
 }
 
 size_t Initializer::next_command(uint8_t* out, size_t capacity) {
-  switch (family_) {
-    case Family::spaceball:
-      return spaceball_init_command(model_, command_index_, out, capacity);
-    case Family::magellan:
-      return magellan_init_command(compressed_, command_index_, out, capacity);
-    case Family::spaceorb:
-      return spaceorb_init_command(command_index_, out, capacity);
-    case Family::unknown:
-      break;
-  }
-  return 0;
+  const FamilyRow* row = family_row(family_);
+  if (row == nullptr) return 0;
+  return flash_read(&row->encode_init_command)(model_, compressed_, command_index_, out, capacity);
 }
 
 size_t Initializer::next(uint32_t now_ms, uint8_t* out, size_t capacity) {

@@ -1,53 +1,17 @@
 #include "names.h"
 
+#include "families.h"
+
 namespace ballmouse {
 
 const char* family_name(Family family) {
-  switch (family) {
-    case Family::spaceball:
-      return "spaceball";
-    case Family::magellan:
-      return "magellan";
-    case Family::spaceorb:
-      return "spaceorb";
-    case Family::unknown:
-      break;
-  }
-  return "unknown";
+  const FamilyRow* row = family_row(family);
+  return row ? row->name : "unknown";
 }
 
 const char* model_name(Model model) {
-  switch (model) {
-    case Model::sb1003:
-      return "1003";
-    case Model::sb2003:
-      return "2003";
-    case Model::sb2003b:
-      return "2003B";
-    case Model::sb2003c:
-      return "2003C";
-    case Model::sb3003:
-      return "3003";
-    case Model::sb3003c:
-      return "3003C";
-    case Model::sb4000flx:
-      return "4000FLX";
-    case Model::sb5000flxa:
-      return "5000FLX-A";
-    case Model::magellan:
-      return "magellan";
-    case Model::spaceball5000:
-      return "spaceball5000";
-    case Model::cadman:
-      return "cadman";
-    case Model::spaceorb360:
-      return "spaceorb360";
-    case Model::avenger:
-      return "avenger";
-    case Model::unknown:
-      break;
-  }
-  return "unknown";
+  const ModelRow* row = model_row(model);
+  return row ? row->name : "unknown";
 }
 
 const char* error_name(ErrorCode error) {
@@ -79,27 +43,8 @@ const char* error_name(ErrorCode error) {
 }
 
 Family model_family(Model model) {
-  switch (model) {
-    case Model::sb1003:
-    case Model::sb2003:
-    case Model::sb2003b:
-    case Model::sb2003c:
-    case Model::sb3003:
-    case Model::sb3003c:
-    case Model::sb4000flx:
-    case Model::sb5000flxa:
-      return Family::spaceball;
-    case Model::magellan:
-    case Model::spaceball5000:
-    case Model::cadman:
-      return Family::magellan;
-    case Model::spaceorb360:
-    case Model::avenger:
-      return Family::spaceorb;
-    case Model::unknown:
-      break;
-  }
-  return Family::unknown;
+  const ModelRow* row = model_row(model);
+  return row ? row->family : Family::unknown;
 }
 
 }  // namespace ballmouse

@@ -1,4 +1,5 @@
-// Normative spellings of families, models (docs/protocols.md §7) and short error texts.
+// Normative spellings of families, models (docs/protocols.md §7: the rows of
+// protocol/families.h) and short error texts. Host only: on the AVR the rows are in flash.
 #pragma once
 
 #include "event.h"

@@ -1,58 +1,13 @@
 #include "serial_link.h"
 
-#include "families.h"
-#include "magellan_commands.h"
-#include "magellan_wire.h"
-#include "spaceball_commands.h"
-#include "spaceball_wire.h"
 #include "spaceorb_wire.h"
 
 namespace ballmouse {
 namespace {
 
-// docs/protocols.md §2.3: what the init sets, translation and rotation.
-constexpr uint8_t kMagellanMode3d = kMagellanModeTranslation | kMagellanModeRotation;
-constexpr uint8_t kMagellanAllLeds =
-    kMagellanLedLeftYellow | kMagellanLedRightYellow | kMagellanLedRed;
-
-// docs/protocols.md §1.4: the echoes and acknowledgements a ball sends for host commands. Any
-// other header is what line noise ending in a CR looks like to the Spaceball splitter.
-bool is_spaceball_echo(uint8_t header) {
-  for (const char echo : "CFMNPSYZaB%-") {
-    if (echo != 0 && header == static_cast<uint8_t>(echo)) return true;
-  }
-  return false;
-}
-
-// What shows that a device is there: anything it sends on purpose, its own error reports
-// included, but not malformed packets (line noise).
-bool is_valid_packet(Family family, const Event& event) {
-  switch (event.type) {
-    case EventType::motion:
-    case EventType::buttons:
-    case EventType::device:
-    case EventType::reset:
-      return true;
-    case EventType::echo:
-      return family != Family::spaceball || is_spaceball_echo(event.header);
-    case EventType::error:
-      return event.error == ErrorCode::device_error || event.error == ErrorCode::bad_command ||
-             event.error == ErrorCode::illegal_command || event.error == ErrorCode::framing_error;
-  }
-  return false;
-}
-
-// The answer to `mQ` (or the echo of `m3`) naming a mode other than the init's (2.2, 2.3).
-bool magellan_left_3d_mode(const Event& event) {
-  if (event.type != EventType::echo || event.header != 'm' || event.text_length < 1 ||
-      !magellan_is_nibble_char(event.text[0])) {
-    return false;
-  }
-  return magellan_nibble_value(event.text[0]) != kMagellanMode3d;
-}
-
-bool is_4000_class(Model model) {
-  return model == Model::sb4000flx || model == Model::sb5000flxa;
+bool is_device_error(ErrorCode error) {
+  return error == ErrorCode::device_error || error == ErrorCode::bad_command ||
+         error == ErrorCode::illegal_command || error == ErrorCode::framing_error;
 }
 
 }  // namespace
@@ -69,32 +24,25 @@ SerialLink::State SerialLink::state() const {
 }
 
 DeviceInfo SerialLink::device() const {
-  switch (family_) {
-    case Family::spaceball:
-      return spaceball_.device();
-    case Family::magellan:
-      return magellan_.device();
-    case Family::spaceorb:
-      return spaceorb_.device();
-    case Family::unknown:
-      break;
-  }
-  return DeviceInfo{};
+  if (row_ == nullptr) return DeviceInfo{};
+  return flash_read(&row_->decoder.device)(decoders_);
 }
 
-bool SerialLink::feed(Family family, uint8_t byte, EventBuffer& out) {
-  switch (family) {
-    case Family::spaceball:
-      spaceball_.feed(byte, out);
-      return spaceball_.completed_signature();
-    case Family::magellan:
-      magellan_.feed(byte, out);
-      return magellan_.completed_signature();
-    case Family::spaceorb:
-      spaceorb_.feed(byte, out);
-      return spaceorb_.completed_signature();
-    case Family::unknown:
-      break;
+// What shows that a device is there: anything it sends on purpose, its own error reports
+// included, but not malformed packets (line noise).
+bool SerialLink::is_valid_packet(const Event& event) const {
+  switch (event.type) {
+    case EventType::motion:
+    case EventType::buttons:
+    case EventType::device:
+    case EventType::reset:
+      return true;
+    case EventType::echo: {
+      const auto is_device_echo = row_ ? flash_read(&row_->is_device_echo) : nullptr;
+      return is_device_echo == nullptr || is_device_echo(event.header);
+    }
+    case EventType::error:
+      return is_device_error(event.error);
   }
   return false;
 }
@@ -103,16 +51,19 @@ void SerialLink::on_byte(uint8_t byte, uint32_t now_ms, EventBuffer& out) {
   out.clear();
   latest_stamp_ms_ = now_ms;
   const uint8_t payload = byte & kSpaceOrbPayloadMask;
-  spaceorb_xor_ =
-      (byte & kSpaceOrbDataBit) == 0 ? payload : static_cast<uint8_t>(spaceorb_xor_ ^ payload);
-  if (family_ != Family::unknown) {
-    feed(family_, byte, out);
+  packet_xor_ =
+      (byte & kSpaceOrbDataBit) == 0 ? payload : static_cast<uint8_t>(packet_xor_ ^ payload);
+  if (row_ != nullptr) {
+    flash_read (&row_->decoder.feed)(decoders_, byte, out);
     // 3.3: the SpaceOrb's `K` every second says it is there, but a button state that did not
     // change gives no event; its XOR check makes the decoder's count of accepted packets safe
     // against line noise.
-    if (family_ == Family::spaceorb && spaceorb_.stats().packets != spaceorb_packets_) {
-      spaceorb_packets_ = spaceorb_.stats().packets;
-      last_packet_ms_ = now_ms;
+    if (flash_read(&row_->accepted_packet_shows_presence)) {
+      const uint32_t packets = flash_read(&row_->decoder.stats)(decoders_).packets;
+      if (packets != accepted_packets_) {
+        accepted_packets_ = packets;
+        last_packet_ms_ = now_ms;
+      }
     }
     return;
   }
@@ -124,8 +75,8 @@ void SerialLink::on_byte(uint8_t byte, uint32_t now_ms, EventBuffer& out) {
   // is taken as it is, without the prober's reset (8.3).
   for (const FamilyRow& row : kFamilies) {
     out.clear();
-    if (feed(row.family, byte, out)) {
-      adopt(row.family, false, now_ms);
+    if (flash_read(&row.decoder.feed)(decoders_, byte, out)) {
+      adopt(flash_read(&row.family), false, now_ms);
       return;
     }
   }
@@ -133,41 +84,26 @@ void SerialLink::on_byte(uint8_t byte, uint32_t now_ms, EventBuffer& out) {
 }
 
 void SerialLink::note_events(const EventBuffer& events, uint32_t now_ms) {
+  const auto lost_setup = row_ ? flash_read(&row_->lost_setup) : nullptr;
+  const bool reset_restarts_init = row_ && flash_read(&row_->reset_restarts_init);
   for (uint8_t i = 0; i < events.count; ++i) {
     const Event& event = events.events[i];
-    if (is_valid_packet(family_, event)) last_packet_ms_ = now_ms;
+    if (is_valid_packet(event)) last_packet_ms_ = now_ms;
     initializer_.on_event(event, now_ms);
-    // The Spaceball initializer restarts by itself on `@1`; a SpaceOrb `R` needs a new start.
-    const bool spaceorb_reset = family_ == Family::spaceorb && event.type == EventType::reset;
-    const bool magellan_reset =
-        family_ == Family::magellan && initializer_.initialised() && magellan_left_3d_mode(event);
-    if (spaceorb_reset || magellan_reset) reinitialise(now_ms);
-    // A reset banner is news by itself; a Magellan's mode is not.
-    if (magellan_reset) reinit_due_ = true;
+    const bool restart = reset_restarts_init && event.type == EventType::reset;
+    const bool silent_loss =
+        lost_setup != nullptr && initializer_.initialised() && lost_setup(event);
+    if (restart || silent_loss) reinitialise(now_ms);
+    // A reset banner is news by itself; a lost set-up is not.
+    if (silent_loss) reinit_due_ = true;
   }
 }
 
 bool SerialLink::predict_motion(uint8_t* completing_byte, int16_t canonical[kAxisCount]) {
+  if (row_ == nullptr) return false;
   EventBuffer events;
-  switch (family_) {
-    case Family::spaceball:
-      *completing_byte = kSpaceballCr;
-      spaceball_ahead_ = spaceball_;
-      spaceball_ahead_.feed(*completing_byte, events);
-      break;
-    case Family::magellan:
-      *completing_byte = '\r';
-      magellan_ahead_ = magellan_;
-      magellan_ahead_.feed(*completing_byte, events);
-      break;
-    case Family::spaceorb:
-      *completing_byte = static_cast<uint8_t>(spaceorb_xor_ | kSpaceOrbDataBit);
-      spaceorb_ahead_ = spaceorb_;
-      spaceorb_ahead_.feed(*completing_byte, events);
-      break;
-    case Family::unknown:
-      return false;
-  }
+  *completing_byte = flash_read(&row_->completing_byte)(packet_xor_);
+  flash_read (&row_->decoder.feed_copy)(decoders_, ahead_, *completing_byte, events);
   for (uint8_t i = 0; i < events.count; ++i) {
     if (events.events[i].type != EventType::motion) continue;
     for (int axis = 0; axis < kAxisCount; ++axis)
@@ -228,7 +164,7 @@ void SerialLink::run_prober(uint32_t now_ms, LinkStep& step) {
         step.bytes[step.length++] = probe.bytes[i];
       return;
     case ProbeStep::Kind::found:
-      adopt(probe.family, family_row(probe.family)->probe_ends_in_banner, now_ms);
+      adopt(probe.family, flash_read(&family_row(probe.family)->probe_ends_in_banner), now_ms);
       line_step(step);
       return;
     case ProbeStep::Kind::not_found:
@@ -243,11 +179,12 @@ void SerialLink::run_prober(uint32_t now_ms, LinkStep& step) {
 void SerialLink::line_step(LinkStep& step) {
   line_due_ = false;
   step.kind = LinkStep::Kind::set_line;
-  step.line = family_row(family_)->line;
+  step.line = flash_read(&row_->line);
 }
 
 void SerialLink::adopt(Family family, bool after_reset_banner, uint32_t now_ms) {
   family_ = family;
+  row_ = family_row(family);
   probing_ = false;
   failed_rounds_ = 0;
   line_due_ = true;
@@ -256,16 +193,16 @@ void SerialLink::adopt(Family family, bool after_reset_banner, uint32_t now_ms) 
   initializer_.start(family, compressed_, after_reset_banner, now_ms);
   last_packet_ms_ = now_ms;
   last_poll_ms_ = now_ms;
-  spaceorb_packets_ = spaceorb_.stats().packets;
+  accepted_packets_ = flash_read(&row_->decoder.stats)(decoders_).packets;
   led_sent_ = false;  // a device just found has its LEDs off
 }
 
 void SerialLink::lose(uint32_t now_ms) {
   family_ = Family::unknown;
+  row_ = nullptr;
   line_due_ = found_due_ = reinit_due_ = false;
-  spaceball_.reset();
-  magellan_.reset();
-  spaceorb_.reset();
+  for (const FamilyRow& row : kFamilies)
+    flash_read (&row.decoder.reset)(decoders_);
   failed_rounds_ = 0;
   start_round(now_ms);
 }
@@ -280,34 +217,16 @@ uint8_t SerialLink::upkeep_command(uint32_t now_ms, uint8_t* out, uint8_t capaci
   if (length > 0 || !initializer_.initialised()) return length;
   if (led_wanted_ != led_sent_) {
     led_sent_ = led_wanted_;
-    return led_command(out, capacity);
+    const auto encode_led = flash_read(&row_->encode_host_led);
+    return encode_led ? static_cast<uint8_t>(encode_led(model(), led_wanted_, out, capacity)) : 0;
   }
-  const auto poll = family_row(family_)->encode_presence_poll;
+  const auto poll = flash_read(&row_->encode_presence_poll);
   if (poll == nullptr || now_ms - last_packet_ms_ < kPollAfterMs ||
       now_ms - last_poll_ms_ < kPollIntervalMs) {
     return 0;
   }
   last_poll_ms_ = now_ms;
   return static_cast<uint8_t>(poll(out, capacity));
-}
-
-uint8_t SerialLink::led_command(uint8_t* out, uint8_t capacity) const {
-  switch (family_) {
-    case Family::magellan:
-      return static_cast<uint8_t>(
-          magellan_encode_leds(led_wanted_ ? kMagellanAllLeds : 0, out, capacity));
-    case Family::spaceball:
-      // A ball has no LED: it beeps once when the host turns the LED on.
-      if (!led_wanted_) return 0;
-      if (is_4000_class(model())) {
-        return static_cast<uint8_t>(spaceball_encode_single_beep(out, capacity));
-      }
-      return static_cast<uint8_t>(spaceball_encode_beep("cC", out, capacity));
-    case Family::spaceorb:  // no beeper, no LED (3.6)
-    case Family::unknown:
-      break;
-  }
-  return 0;
 }
 
 }  // namespace ballmouse

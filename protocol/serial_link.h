@@ -25,11 +25,9 @@
 #include <stdint.h>
 
 #include "event.h"
+#include "families.h"
 #include "initializer.h"
-#include "magellan_decoder.h"
 #include "prober.h"
-#include "spaceball_decoder.h"
-#include "spaceorb_decoder.h"
 
 namespace ballmouse {
 
@@ -98,22 +96,18 @@ class SerialLink {
   void line_step(LinkStep& step);
   void lose(uint32_t now_ms);
   void reinitialise(uint32_t now_ms);
-  // Feeds one family's decoder; true when the byte completed one of its signature packets.
-  bool feed(Family family, uint8_t byte, EventBuffer& out);
+  bool is_valid_packet(const Event& event) const;
   uint8_t upkeep_command(uint32_t now_ms, uint8_t* out, uint8_t capacity);
-  uint8_t led_command(uint8_t* out, uint8_t capacity) const;
 
   Prober prober_;
   Initializer initializer_;
-  SpaceballDecoder spaceball_;
-  MagellanDecoder magellan_;
-  SpaceOrbDecoder spaceorb_;
-  // Copies of the decoders for predict_motion.
-  SpaceballDecoder spaceball_ahead_;
-  MagellanDecoder magellan_ahead_;
-  SpaceOrbDecoder spaceorb_ahead_;
-  uint8_t spaceorb_xor_ = 0;       // of the SpaceOrb packet under way, header included (3.2)
-  uint32_t spaceorb_packets_ = 0;  // the SpaceOrb decoder's count of accepted packets, last seen
+  FamilyDecoders decoders_;
+  FamilyDecoders ahead_;  // copies of the decoders for predict_motion
+  // The XOR of the bytes of the packet under way, as a SpaceOrb counts it (3.2): a byte with bit
+  // 7 clear starts a packet.
+  uint8_t packet_xor_ = 0;
+  uint32_t accepted_packets_ = 0;   // the decoder's count of accepted packets, last seen
+  const FamilyRow* row_ = nullptr;  // of family_, in flash on the AVR
   Family family_ = Family::unknown;
   bool compressed_ = false;
   bool probing_ = false;

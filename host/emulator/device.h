@@ -11,6 +11,7 @@
 #include <string>
 #include <string_view>
 #include <utility>
+#include <vector>
 
 #include "protocol/event.h"
 
@@ -64,9 +65,12 @@ class Device {
   std::string output_;
 };
 
-// Short names: 4000flx, 3003, 2003, magellan, magellan-turbo, spaceball5000, spaceorb.
-// Returns null for an unknown name.
+// Short names: 4000flx, 3003, 2003, magellan, magellan-turbo, spaceball5000, spaceorb (the
+// table of device_factory.cpp). Returns null for an unknown name.
 std::unique_ptr<Device> make_device(std::string_view short_name);
+std::vector<std::string> device_short_names();
+// A host that knows the unit asks it for the compressed data format (docs/protocols.md §2.4).
+bool prefers_compressed(std::string_view short_name);
 
 // Each family file provides its own factory; they return null for a name not theirs.
 std::unique_ptr<Device> make_spaceball_device(std::string_view short_name);

@@ -7,20 +7,16 @@
 #include <nlohmann/json.hpp>
 
 #include "host/common/json_text.h"
-#include "protocol/axis_map.h"
+#include "protocol/families.h"
 
 namespace ballmouse::emulator {
 
 namespace {
 
-const AxisMap& default_axis_map(Family family) {
-  return family == Family::magellan ? kMagellanAxisMap : kIdentityAxisMap;
-}
-
 // Canonical to wire order: the inverse of the family's default map (section 5).
 std::array<std::int16_t, kAxisCount> wire_from_canonical(Family family,
                                                          const std::array<int, kAxisCount>& axes) {
-  const AxisMap& map = default_axis_map(family);
+  const AxisMap& map = family_row(family)->wire_axis_map;
   std::array<std::int16_t, kAxisCount> raw{};
   for (int i = 0; i < kAxisCount; ++i) {
     const auto value = static_cast<std::int16_t>(axes[i]);

@@ -34,7 +34,7 @@ std::string VirtualHost::exchange(std::string_view from_device, Micros now) {
     } else if (step.kind == ProbeStep::Kind::found) {
       probing_ = false;
       family_ = step.family;
-      initializer_.start(family_, compressed_, family_ == Family::spaceball, now_ms);
+      initializer_.start(family_, compressed_, family_row(family_)->probe_ends_in_banner, now_ms);
     } else if (step.kind == ProbeStep::Kind::not_found) {
       probing_ = false;
       retry_at_ms_ = now_ms + Prober::retry_delay_ms(failed_rounds_);

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "protocol/families.h"
 #include "protocol/names.h"
 
 namespace ballmouse::input {
@@ -37,32 +38,8 @@ std::string error_text(const Event& event) {
 }  // namespace
 
 std::string serial_device_label(const DeviceInfo& info) {
-  switch (info.model) {
-    case Model::magellan:
-      return "Magellan/SpaceMouse";
-    case Model::spaceball5000:
-      return "Spaceball 5000";
-    case Model::cadman:
-      return "CadMan";
-    case Model::spaceorb360:
-      return "SpaceOrb 360";
-    case Model::avenger:
-      return "SpaceBall Avenger";
-    case Model::unknown:
-      break;
-    default:
-      return std::string("Spaceball ") + model_name(info.model);
-  }
-  switch (info.family) {
-    case Family::spaceball:
-      return "Spaceball";
-    case Family::magellan:
-      return "Magellan-protocol device";
-    case Family::spaceorb:
-      return "SpaceOrb";
-    case Family::unknown:
-      break;
-  }
+  if (const ModelRow* model = model_row(info.model)) return model->label;
+  if (const FamilyRow* family = family_row(info.family)) return family->label;
   return "serial device";
 }
 

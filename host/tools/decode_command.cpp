@@ -78,7 +78,7 @@ void add_decode_command(CLI::App& app, int& exit_code) {
   CLI::App* command =
       app.add_subcommand("decode", "Decode raw serial bytes into JSON lines, one event a line");
   command->add_option("--protocol", options->protocol, "Protocol family of the bytes")
-      ->transform(one_of({"auto", "spaceball", "magellan", "spaceorb"}))
+      ->transform(one_of(StreamDecoder::protocol_names()))
       ->capture_default_str();
   command->add_option("input", options->input, "File of raw bytes, or - for standard input")
       ->capture_default_str();

@@ -14,6 +14,7 @@
 #include "command_line.h"
 #include "commands.h"
 #include "host/common/atomic_file.h"
+#include "host/emulator/device.h"
 #include "host/emulator/runner.h"
 #include "stop_signal.h"
 
@@ -22,9 +23,6 @@ namespace ballmouse {
 namespace {
 
 constexpr const char* kName = "ballmouse emulate: ";
-
-const std::vector<std::string> kModels = {"4000flx",        "3003",          "2003",    "magellan",
-                                          "magellan-turbo", "spaceball5000", "spaceorb"};
 
 struct EmulateOptions {
   std::string model;
@@ -48,20 +46,14 @@ std::vector<emulator::ScriptStep> load_script(const std::string& path, Family fa
   }
 }
 
-// The devices whose data format is the compressed one by default: ask for it, as a host
-// would that knows the unit (docs/protocols.md §2.4).
-bool prefers_compressed(const std::string& model) {
-  return model == "magellan-turbo" || model == "spaceball5000";
-}
-
 std::optional<emulator::Micros> duration_of(const EmulateOptions& options) {
   if (!options.duration) return std::nullopt;
   return static_cast<emulator::Micros>(*options.duration * emulator::kSecond);
 }
 
 int run_offline(const EmulateOptions& options, emulator::Device& device, emulator::Player& player) {
-  const std::string bytes = emulator::run_with_virtual_host(device, player, duration_of(options),
-                                                            prefers_compressed(options.model));
+  const std::string bytes = emulator::run_with_virtual_host(
+      device, player, duration_of(options), emulator::prefers_compressed(options.model));
   const std::string& path = options.out.empty() ? options.offline_out : options.out;
   if (path.empty() || path == "-") {
     std::cout.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
@@ -126,7 +118,7 @@ void add_emulate_command(CLI::App& app, int& exit_code) {
       "emulate", "Run a virtual serial 6-DOF device on a new pseudo-terminal and print its path");
   command->add_option("--model", options->model, "Device to emulate (any case)")
       ->required()
-      ->transform(one_of(kModels));
+      ->transform(one_of(emulator::device_short_names()));
   command
       ->add_option("--script", options->script,
                    "JSON-lines script of motion and buttons (default: a generated tour)")

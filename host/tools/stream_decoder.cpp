@@ -1,37 +1,61 @@
 #include "stream_decoder.h"
 
 #include <stdexcept>
-#include <string>
 
 namespace ballmouse {
 
 namespace {
 
-std::variant<AutoDecoder, SpaceballDecoder, MagellanDecoder, SpaceOrbDecoder> make_decoder(
-    std::string_view protocol) {
-  if (protocol == "auto") return AutoDecoder{};
-  if (protocol == "spaceball") return SpaceballDecoder{};
-  if (protocol == "magellan") return MagellanDecoder{};
-  if (protocol == "spaceorb") return SpaceOrbDecoder{};
-  throw std::invalid_argument("unknown protocol \"" + std::string(protocol) +
-                              "\" (expected auto, spaceball, magellan or spaceorb)");
+constexpr std::string_view kAuto = "auto";
+
+// "a, b, c or d".
+std::string listed(const std::vector<std::string>& names) {
+  std::string text;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (i > 0) text += i + 1 == names.size() ? " or " : ", ";
+    text += names[i];
+  }
+  return text;
 }
 
 }  // namespace
 
-StreamDecoder::StreamDecoder(std::string_view protocol) : decoder_(make_decoder(protocol)) {}
+std::vector<std::string> StreamDecoder::protocol_names() {
+  std::vector<std::string> names{std::string(kAuto)};
+  for (const FamilyRow& row : kFamilies)
+    names.emplace_back(row.name);
+  return names;
+}
+
+StreamDecoder::StreamDecoder(std::string_view protocol) {
+  if (protocol == kAuto) return;
+  for (const FamilyRow& row : kFamilies) {
+    if (protocol == row.name) row_ = &row;
+  }
+  if (row_ == nullptr) {
+    throw std::invalid_argument("unknown protocol \"" + std::string(protocol) + "\" (expected " +
+                                listed(protocol_names()) + ")");
+  }
+}
 
 void StreamDecoder::feed(uint8_t byte, EventBuffer& out) {
-  std::visit([&](auto& decoder) { decoder.feed(byte, out); }, decoder_);
+  if (row_ == nullptr) {
+    auto_.feed(byte, out);
+  } else {
+    row_->decoder.feed(decoders_, byte, out);
+  }
 }
 
 void StreamDecoder::finish(EventBuffer& out) {
-  std::visit([&](auto& decoder) { decoder.finish(out); }, decoder_);
+  if (row_ == nullptr) {
+    auto_.finish(out);
+  } else {
+    row_->decoder.finish(decoders_, out);
+  }
 }
 
 const DecoderStats& StreamDecoder::stats() const {
-  return std::visit([](const auto& decoder) -> const DecoderStats& { return decoder.stats(); },
-                    decoder_);
+  return row_ == nullptr ? auto_.stats() : row_->decoder.stats(decoders_);
 }
 
 }  // namespace ballmouse

@@ -1,8 +1,9 @@
-// One of the family decoders, or the auto-detector, chosen by name at run time.
+// One family's decoder (protocol/families.h), or the auto-detector, chosen by name at run time.
 #pragma once
 
+#include <string>
 #include <string_view>
-#include <variant>
+#include <vector>
 
 #include "protocol/auto_decoder.h"
 
@@ -10,15 +11,20 @@ namespace ballmouse {
 
 class StreamDecoder {
  public:
-  // "auto", "spaceball", "magellan" or "spaceorb"; anything else throws std::invalid_argument.
+  // One of protocol_names(); anything else throws std::invalid_argument.
   explicit StreamDecoder(std::string_view protocol);
+
+  // "auto", then each family's name.
+  static std::vector<std::string> protocol_names();
 
   void feed(uint8_t byte, EventBuffer& out);
   void finish(EventBuffer& out);
   const DecoderStats& stats() const;
 
  private:
-  std::variant<AutoDecoder, SpaceballDecoder, MagellanDecoder, SpaceOrbDecoder> decoder_;
+  const FamilyRow* row_ = nullptr;  // null: auto-detect
+  AutoDecoder auto_;
+  FamilyDecoders decoders_;
 };
 
 }  // namespace ballmouse

@@ -29,8 +29,8 @@ std::string spaceorb_k_packet(uint8_t period, uint8_t buttons) {
 void skip_spaceball_phase(Prober& prober) {
   prober.start(0);
   ASSERT_EQ(prober.next(0).kind, Kind::set_line);
-  ASSERT_EQ(prober.next(Prober::kSpaceballSettleMs).kind, Kind::send);
-  const uint32_t after = Prober::kSpaceballSettleMs + Prober::kSpaceballReplyMs;
+  ASSERT_EQ(prober.next(kSpaceballSettleMs).kind, Kind::send);
+  const uint32_t after = kSpaceballSettleMs + kSpaceballReplyMs;
   const ProbeStep line = prober.next(after);
   ASSERT_EQ(line.kind, Kind::set_line);
   ASSERT_EQ(line.line, LineSetting::magellan_8n2_rtscts);
@@ -79,7 +79,7 @@ TEST(Prober, MagellanAnswersVersionQueryAt8N2) {
 TEST(Prober, SpaceOrbFoundByListeningForAValidPacket) {
   Prober prober;
   skip_spaceball_phase(prober);
-  const uint32_t listen_start = 3000 + Prober::kMagellanReplyMs;
+  const uint32_t listen_start = 3000 + kMagellanReplyMs;
   const ProbeStep line = prober.next(listen_start);
   ASSERT_EQ(line.kind, Kind::set_line);
   EXPECT_EQ(line.line, LineSetting::spaceorb_8n1_powered);
@@ -96,10 +96,10 @@ TEST(Prober, SpaceOrbFoundByListeningForAValidPacket) {
 TEST(Prober, SilenceEndsTheRoundAndRetriesBackOff) {
   Prober prober;
   skip_spaceball_phase(prober);
-  const uint32_t listen_start = 3000 + Prober::kMagellanReplyMs;
+  const uint32_t listen_start = 3000 + kMagellanReplyMs;
   prober.next(listen_start);
-  EXPECT_EQ(prober.next(listen_start + Prober::kSpaceOrbListenMs - 1).kind, Kind::wait);
-  EXPECT_EQ(prober.next(listen_start + Prober::kSpaceOrbListenMs).kind, Kind::not_found);
+  EXPECT_EQ(prober.next(listen_start + kSpaceOrbListenMs - 1).kind, Kind::wait);
+  EXPECT_EQ(prober.next(listen_start + kSpaceOrbListenMs).kind, Kind::not_found);
   EXPECT_EQ(Prober::retry_delay_ms(0), 1000u);
   EXPECT_EQ(Prober::retry_delay_ms(1), 2000u);
   EXPECT_EQ(Prober::retry_delay_ms(4), 16000u);
@@ -122,8 +122,8 @@ TEST(Prober, SpaceballPhaseEndsAfterSilenceFollowingOtherBytes) {
   prober.next(0);
   prober.next(1000);
   receive(prober, "?\r", 1100);
-  EXPECT_EQ(prober.next(1100 + Prober::kSpaceballSilenceMs - 1).kind, Kind::wait);
-  EXPECT_EQ(prober.next(1100 + Prober::kSpaceballSilenceMs).kind, Kind::set_line);
+  EXPECT_EQ(prober.next(1100 + kSpaceballSilenceMs - 1).kind, Kind::wait);
+  EXPECT_EQ(prober.next(1100 + kSpaceballSilenceMs).kind, Kind::set_line);
 }
 
 TEST(Prober, TimesWrapAround) {

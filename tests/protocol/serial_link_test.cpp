@@ -172,8 +172,8 @@ TEST(SerialLink, NothingOnTheLineEndsTheRoundAndTheNextStartsAfterTheBackOff) {
     if (record.kind == Kind::not_found || record.at > 5600) ends.push_back(record);
   }
   ASSERT_GE(ends.size(), 2u);
-  const uint32_t round = Prober::kSpaceballSettleMs + Prober::kSpaceballReplyMs +
-                         Prober::kMagellanReplyMs + Prober::kSpaceOrbListenMs;
+  const uint32_t round =
+      kSpaceballSettleMs + kSpaceballReplyMs + kMagellanReplyMs + kSpaceOrbListenMs;
   EXPECT_EQ(ends[0], (Record{round, Kind::not_found, ""}));
   EXPECT_EQ(ends[1].at, round + Prober::retry_delay_ms(0));
   EXPECT_EQ(ends[1].kind, Kind::set_line);
