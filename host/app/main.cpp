@@ -20,7 +20,11 @@ int main(int argc, char** argv) {
   if (const std::optional<int> stop = ballmouse::parse_command_line(app, argc, argv)) return *stop;
 
   if (options.list_session_commands) {
-    std::cout << ballmouse::sculpt::session_command_listing().dump(2) << '\n';
+    if (options.listing_format == "markdown") {
+      std::cout << ballmouse::sculpt::session_command_reference();
+    } else {
+      std::cout << ballmouse::sculpt::session_command_listing().dump(2) << '\n';
+    }
     return 0;
   }
   if (!options.headless) return ballmouse::app::run_sculptor(options);

@@ -207,8 +207,15 @@ void add_sculptor_options(CLI::App& command, SculptorOptions& options) {
                      "scripted runs)");
   command.add_flag("--restore", options.restore,
                    "Restore the work of a session that did not end cleanly, without asking");
-  command.add_flag("--list-session-commands", options.list_session_commands,
-                   "Print the session log's commands and their arguments as JSON and exit");
+  CLI::Option* list =
+      command.add_flag("--list-session-commands", options.list_session_commands,
+                       "Print the session log's commands and their arguments as JSON and exit");
+  command
+      .add_option("--format", options.listing_format,
+                  "With --list-session-commands: json (default), or markdown for the command "
+                  "tables of the session-log reference")
+      ->check(CLI::IsMember({"json", "markdown"}))
+      ->needs(list);
   // An option the chosen mode would ignore is a usage error, not a silent no-op.
   command.callback([&command, &options] {
     if (std::string problem = mode_problem(command, options); !problem.empty())

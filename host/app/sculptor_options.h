@@ -39,6 +39,7 @@ struct SculptorOptions {
   std::optional<std::filesystem::path> recovery_dir;  // instead of the user's state folder
   bool restore = false;                               // accept the restore offer without asking
   bool list_session_commands = false;                 // print the command table and exit
+  std::string listing_format = "json";                // of the command table: json or markdown
 
   // Scripted runs never touch the user's recovery file nor show first-run help.
   bool scripted() const { return replay || demo || exit_after_replay; }

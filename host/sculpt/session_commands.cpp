@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <limits>
+#include <stdexcept>
 #include <string_view>
 #include <utility>
 
@@ -520,6 +521,18 @@ void merge(Session& session, Arguments& args) {
   session.edit_topology("merge", std::move(diff));
 }
 
+constexpr ReferenceSection kDocument{"Document", ""};
+constexpr ReferenceSection kToolsAndSettings{"Tools and settings", ""};
+constexpr ReferenceSection kSelection{
+    "Selection",
+    "Indices are 0-based, as in the saved file. Each command commits a deformation in progress and "
+    "is\none undo step."};
+constexpr ReferenceSection kDeformation{"Deformation, pivot and history", ""};
+constexpr ReferenceSection kTopology{
+    "Topology",
+    "Each edit is one undo step and is refused with a message, the mesh unchanged, when the "
+    "result\nwould not be a valid manifold mesh."};
+
 }  // namespace
 
 const std::vector<SessionCommand>& session_commands() {
@@ -529,68 +542,182 @@ const std::vector<SessionCommand>& session_commands() {
        primitive,
        {choice_of("shape", kShapes, kRequired, ChoiceWording::listed), integer_in("rings", 1, 2048),
         integer_in("segments", 1, 4096), integer_in("level", 0, 9),
-        integer_in("frequency", 1, 700)}},
-      {"load", load, {of_kind("path", text, kRequired)}},
-      {"save", save, {of_kind("path", text, kRequired), of_kind("binary", boolean)}},
-      {"tool", tool, {choice_of("tool", kToolNames, kRequired)}},
+        integer_in("frequency", 1, 700)},
+       {&kDocument,
+        "`shape`: `uvsphere` (`rings` 2–2048, default 16; `segments` 3–4096, default 32), "
+        "`icosphere` (`level` 0–9, default 3, or `frequency` 1–700), `cylinder` (`segments` "
+        "3–4096, default 32; `rings` 1–2048, default 1), `cube` (`segments` 1–1024, default 1), "
+        "`grid` (`segments` 1–2048, default 10; a square from −1 to 1 in x and y)",
+        "a new document: the shape, empty history"}},
+      {"load",
+       load,
+       {of_kind("path", text, kRequired)},
+       {&kDocument, "`path`: a `.obj`, `.off`, `.ply` or `.stl` file",
+        "opens the mesh, empty history; problems found in the file are notices"}},
+      {"save",
+       save,
+       {of_kind("path", text, kRequired), of_kind("binary", boolean)},
+       {&kDocument,
+        "`path`; `binary`: true (default) or false, for PLY, STL and OFF (OBJ is always text)",
+        "commits any deformation and writes the mesh atomically; refuses a save that would "
+        "silently lose part of the mesh"}},
+      {"tool",
+       tool,
+       {choice_of("tool", kToolNames, kRequired)},
+       {&kToolsAndSettings, "`tool`: `navigate`, `create`, `select`, `deform` or `pivot`",
+        "what the mouse does (section 1); leaving `deform` commits"}},
       {"falloff",
        falloff,
        {choice_of("falloff", spellings(kFalloffs, falloff_name), kRequired,
-                  ChoiceWording::unknown_value)}},
+                  ChoiceWording::unknown_value)},
+       {&kToolsAndSettings, "`falloff`: one of the fourteen names of section 3.1",
+        "the decay function; a deformation in progress is recomputed with it"}},
       {"mirror",
        mirror,
        {choice_of("axis", spellings(kMirrorAxes), kOptional, ChoiceWording::listed),
-        of_kind("normal", point), number_in("offset", -1e9, 1e9)}},
-      {"element", element, {element_spec(kRequired)}},
+        of_kind("normal", point), number_in("offset", -1e9, 1e9)},
+       {&kToolsAndSettings,
+        "`axis`: `x`, `y`, `z` or `none`, or `normal`: [x, y, z] not zero; `offset`: −1e9 to 1e9, "
+        "default 0",
+        "mirror symmetry across the plane normal · p = offset (model coordinates)"}},
+      {"element",
+       element,
+       {element_spec(kRequired)},
+       {&kToolsAndSettings, "`element`: `vertex`, `edge` or `face`", "what selection works on"}},
       {"sweep",
        sweep,
        {choice_of("mode", spellings(kSweepModes)), choice_of("visibility", spellings(kVisibleOnly)),
-        number_in("radius", 0.5, 1000.0)}},
+        number_in("radius", 0.5, 1000.0)},
+       {&kToolsAndSettings,
+        "`mode`: `add`, `remove` or `toggle`; `visibility`: `visible-only` or `see-through`; "
+        "`radius`: 0.5–1000 pixels",
+        "how a sweep selects"}},
       {"navigation",
        navigation,
        {number_in("translation-gain", 0.0, 1.0), number_in("rotation-gain", 0.0, 1.0),
         of_kind("translation-lock", boolean), of_kind("rotation-lock", boolean),
-        of_kind("dominant-axis", boolean)}},
+        of_kind("dominant-axis", boolean)},
+       {&kToolsAndSettings,
+        "`translation-gain`, `rotation-gain`: 0–1 per count; `translation-lock`, `rotation-lock`, "
+        "`dominant-axis`: true or false",
+        "how the device moves the object (section 4)"}},
       {"projection",
        projection,
        {choice_of("kind", spellings(kProjectionKinds)), number_in("fov", 1.0, 170.0),
-        number_in("half-height", 1e-6, 1e6)}},
+        number_in("half-height", 1e-6, 1e6)},
+       {&kToolsAndSettings,
+        "`kind`: `perspective` or `orthographic`; `fov`: 1–170 degrees; `half-height`: 1e−6 to 1e6 "
+        "eye units",
+        "the projection P"}},
       {"view",
        view,
        {choice_of("stereo", spellings(kStereoModes)),
         number_in("eye-separation", 0.0, kMaxEyeSeparation),
         choice_of("shading", spellings(kShadings)), choice_of("lighting", spellings(kLightings)),
         of_kind("wireframe", boolean), of_kind("selection", boolean),
-        of_kind("deformation", boolean), of_kind("pivot", boolean)}},
-      {"reset-view", reset_view, {}},
+        of_kind("deformation", boolean), of_kind("pivot", boolean)},
+       {&kToolsAndSettings,
+        "`stereo`: `off`, `anaglyph` or `side-by-side`; `eye-separation`: 0–1 eye units; "
+        "`shading`: `smooth` or `flat`; `lighting`: `headlight` or `matcap`; `wireframe`, "
+        "`selection`, `deformation`, `pivot`: true or false",
+        "how the view is drawn (the overlays: selection, apex and region, pivot cross)"}},
+      {"reset-view",
+       reset_view,
+       {},
+       {&kToolsAndSettings, "none", "the object back in front of the camera, projection kept"}},
       {"bind-button",
        bind_button,
        {integer_in("button", 1, input::ButtonSet::kMaxButton, kRequired),
-        choice_of("action", spellings(kButtonActions), kRequired)}},
+        choice_of("action", spellings(kButtonActions), kRequired)},
+       {&kToolsAndSettings,
+        "`button`: 1–256; `action`: `none`, `dominant-axis`, `translation-lock`, `rotation-lock`, "
+        "`reset-view`, `commit`, `undo` or `redo`",
+        "what a device button does"}},
       {"select",
        select_listed,
        {of_kind("vertices", vertices), of_kind("faces", faces), of_kind("edges", vertex_pairs),
-        choice_of("mode", {"set", "add", "remove"}, kOptional, ChoiceWording::listed)}},
-      {"select-all", select_all, {element_spec()}},
-      {"select-none", select_none, {element_spec()}},
-      {"select-invert", select_invert, {element_spec()}},
-      {"select-grow", select_grow, {element_spec(), integer_in("rings", 1, 1000)}},
-      {"select-shrink", select_shrink, {element_spec(), integer_in("rings", 1, 1000)}},
+        choice_of("mode", {"set", "add", "remove"}, kOptional, ChoiceWording::listed)},
+       {&kSelection,
+        "`vertices`, `faces`: lists of indices; `edges`: list of [a, b] vertex pairs joined by an "
+        "edge; `mode`: `set` (default), `add` or `remove`",
+        "at least one list; `set` replaces the selection of the listed kinds"}},
+      {"select-all",
+       select_all,
+       {element_spec()},
+       {&kSelection, "`element`: optional, the current element by default",
+        "the whole kind selected, cleared or inverted"}},
+      {"select-none", select_none, {element_spec()}, {&kSelection, "", ""}},
+      {"select-invert", select_invert, {element_spec()}, {&kSelection, "", ""}},
+      {"select-grow",
+       select_grow,
+       {element_spec(), integer_in("rings", 1, 1000)},
+       {&kSelection, "`element` as above; `rings`: 1–1000, default 1",
+        "adds the neighbours (vertices joined by an edge; edges and faces sharing a vertex), or "
+        "drops the elements with an unselected neighbour, `rings` times"}},
+      {"select-shrink",
+       select_shrink,
+       {element_spec(), integer_in("rings", 1, 1000)},
+       {&kSelection, "", ""}},
       {"deform",
        deform,
        {integer_in("apex", 0, std::numeric_limits<uint32_t>::max(), kRequired),
-        of_kind("offset", point, kRequired)}},
-      {"commit", without_arguments<&Session::commit_deformation>, {}},
-      {"cancel", without_arguments<&Session::cancel>, {}},
-      {"undo", without_arguments<&Session::undo>, {}},
-      {"redo", without_arguments<&Session::redo>, {}},
-      {"pivot", pivot, {of_kind("point", point, kRequired)}},
-      {"polygonize", polygonize_vertices, {of_kind("vertices", vertices, kRequired)}},
-      {"fill-hole", fill_hole, {}},
-      {"split-edge", split_edge, {of_kind("edges", vertex_pairs)}},
-      {"split-face", split_face_between, {of_kind("vertices", vertices)}},
-      {"delete", delete_selection, {}},
-      {"merge", merge, {of_kind("vertices", vertices)}},
+        of_kind("offset", point, kRequired)},
+       {&kDeformation, "`apex`: a vertex index; `offset`: [x, y, z], model coordinates",
+        "sets A of the deformation at that apex (section 1.5), beginning one (and committing any "
+        "other) if needed"}},
+      {"commit",
+       without_arguments<&Session::commit_deformation>,
+       {},
+       {&kDeformation, "none", "makes the deformation permanent, one undo step"}},
+      {"cancel",
+       without_arguments<&Session::cancel>,
+       {},
+       {&kDeformation, "none",
+        "A = 0, the deformation dropped; also forgets a first creation ray"}},
+      {"pivot",
+       pivot,
+       {of_kind("point", point, kRequired)},
+       {&kDeformation, "`point`: [x, y, z], model coordinates",
+        "the centre of rotation moves there, nothing moves on screen (section 1.7)"}},
+      {"undo",
+       without_arguments<&Session::undo>,
+       {},
+       {&kDeformation, "none", "one step back or forward; undo during a deformation cancels it"}},
+      {"redo", without_arguments<&Session::redo>, {}, {&kDeformation, "", ""}},
+      {"polygonize",
+       polygonize_vertices,
+       {of_kind("vertices", vertices, kRequired)},
+       {&kTopology, "`vertices`: a closed loop of indices",
+        "a new face through them, in the order given or reversed, whichever matches the "
+        "neighbours' winding"}},
+      {"fill-hole",
+       fill_hole,
+       {},
+       {&kTopology, "none", "fills the holes whose boundary vertices are selected"}},
+      {"split-edge",
+       split_edge,
+       {of_kind("edges", vertex_pairs)},
+       {&kTopology,
+        "`edges`: list of [a, b] pairs, optional (else the selected edges, or the two selected "
+        "vertices)",
+        "a new vertex in the middle of each edge"}},
+      {"split-face",
+       split_face_between,
+       {of_kind("vertices", vertices)},
+       {&kTopology,
+        "`vertices`: two indices of one face, optional (else the two selected vertices)",
+        "the face cut in two between them"}},
+      {"delete",
+       delete_selection,
+       {},
+       {&kTopology, "none",
+        "deletes the selected faces, the faces on selected edges and around selected vertices, the "
+        "selected vertices, and any vertex this leaves without a face"}},
+      {"merge",
+       merge,
+       {of_kind("vertices", vertices)},
+       {&kTopology, "`vertices`: indices, optional (else the selected vertices)",
+        "the vertices merged into one at their centre"}},
   };
   return commands;
 }
@@ -614,6 +741,41 @@ nlohmann::json session_command_listing() {
     listing.push_back({{"name", row.name}, {"arguments", arguments}});
   }
   return listing;
+}
+
+std::string session_command_reference() {
+  struct Row {
+    std::string names;  // "`a`, `b`"
+    const CommandReference* reference;
+  };
+  std::vector<Row> rows;
+  for (const SessionCommand& command : session_commands()) {
+    const std::string name = "`" + std::string(command.name) + "`";
+    if (command.reference.section == nullptr)
+      throw std::logic_error("session command " + name + " has no reference section");
+    if (command.reference.effect.empty() && !rows.empty() &&
+        rows.back().reference->section == command.reference.section) {
+      rows.back().names += ", " + name;
+    } else {
+      rows.push_back({name, &command.reference});
+    }
+  }
+  std::string markdown;
+  const ReferenceSection* section = nullptr;
+  int number = 0;
+  for (const Row& row : rows) {
+    if (row.reference->section != section) {
+      section = row.reference->section;
+      if (number > 0) markdown += '\n';
+      markdown +=
+          "#### 8.3." + std::to_string(++number) + " " + std::string(section->title) + "\n\n";
+      if (!section->intro.empty()) markdown += std::string(section->intro) + "\n\n";
+      markdown += "| command | arguments | effect |\n|---|---|---|\n";
+    }
+    markdown += "| " + row.names + " | " + std::string(row.reference->arguments) + " | " +
+                std::string(row.reference->effect) + " |\n";
+  }
+  return markdown;
 }
 
 }  // namespace ballmouse::sculpt

@@ -2,11 +2,14 @@
 """The session-log reference of docs/sculpting.md §8 against the program: every event the parser
 knows (host/sculpt/session_event.cpp) and every command it runs (the command table, as
 `ballmouse-sculpt --list-session-commands` prints it) has a row in the reference's tables and
-appears in one of its examples; each command's row names exactly the arguments of its spec and
-only choices the spec lists; and every example (each fenced ```jsonl block) replays with
-`ballmouse-sculpt --headless --replay` exit 0 and nothing refused. A new command or argument
-without its documentation fails here."""
+appears in one of its examples; the command tables of §8.3 (each "#### 8.3.N" heading and the
+table under it) are byte for byte what `ballmouse-sculpt --list-session-commands --format
+markdown` prints (`--write` puts that output into the file); each command's row names exactly
+the arguments of its spec and only choices the spec lists; and every example (each fenced
+```jsonl block) replays with `ballmouse-sculpt --headless --replay` exit 0 and nothing refused.
+A new command or argument without its documentation fails here."""
 import argparse
+import difflib
 import json
 import pathlib
 import re
@@ -42,32 +45,74 @@ def table_rows(text):
     return rows
 
 
+# A heading of §8.3.N, the paragraph under it if any, and its table.
+COMMAND_TABLES = re.compile(r"^#### 8\.3\.\d+ .*\n\n(?:(?:[^|\n#].*\n)+\n)?(?:\|.*\n)+", re.M)
+
+
+def command_tables(doc):
+    """The sections of §8.3 that have a table, up to its end, a blank line apart."""
+    return "\n".join(match.group(0) for match in COMMAND_TABLES.finditer(doc))
+
+
+def with_command_tables(doc, generated):
+    """The document with its command tables replaced by the generated ones, section by section."""
+    sections = [match.group(0) for match in COMMAND_TABLES.finditer(generated)]
+    old = list(COMMAND_TABLES.finditer(doc))
+    if len(old) != len(sections):
+        raise SystemExit(f"docs/sculpting.md has {len(old)} command tables, the program "
+                         f"{len(sections)}: add or remove the sections by hand first")
+    for match, section in reversed(list(zip(old, sections))):
+        doc = doc[:match.start()] + section + doc[match.end():]
+    return doc
+
+
+def run_program(program, env, *arguments):
+    result = subprocess.run([program, *arguments], capture_output=True, text=True, env=env,
+                            timeout=60)
+    if result.returncode != 0:
+        raise SystemExit(f"{' '.join(arguments)}: exit {result.returncode}, {result.stderr}")
+    return result.stdout
+
+
 def command_table(program, env):
     """{command: [argument, ...]} from the program's own listing."""
-    result = subprocess.run([program, "--list-session-commands"], capture_output=True, text=True,
-                            env=env, timeout=60)
-    if result.returncode != 0:
-        raise SystemExit(f"--list-session-commands: exit {result.returncode}, {result.stderr}")
-    return {command["name"]: command["arguments"] for command in json.loads(result.stdout)}
+    listing = json.loads(run_program(program, env, "--list-session-commands"))
+    return {command["name"]: command["arguments"] for command in listing}
 
 
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--program", required=True, help="ballmouse-sculpt")
     parser.add_argument("--root", required=True, help="the repository's top folder")
+    parser.add_argument("--write", action="store_true",
+                        help="put the program's command tables into docs/sculpting.md and stop")
     args = parser.parse_args()
     root = pathlib.Path(args.root)
     check = Checks()
     work = pathlib.Path(tempfile.mkdtemp(prefix="ballmouse-session-reference-"))
     env = {"PATH": "/usr/bin:/bin", "HOME": str(work / "home"),
            "XDG_CONFIG_HOME": str(work / "config"), "XDG_STATE_HOME": str(work / "state")}
+    doc_path = root / "docs/sculpting.md"
+    generated = run_program(args.program, env, "--list-session-commands", "--format", "markdown")
+    if args.write:
+        doc_path.write_text(with_command_tables(doc_path.read_text(), generated))
+        print(f"{doc_path}: command tables written")
+        return
+    documented_tables = command_tables(doc_path.read_text())
+    check(documented_tables == generated,
+          "the command tables of docs/sculpting.md §8.3 are not what `ballmouse-sculpt "
+          "--list-session-commands --format markdown` prints; regenerate them with "
+          f"`{sys.argv[0]} --program {args.program} --root {args.root} --write`:\n" +
+          "".join(difflib.unified_diff(documented_tables.splitlines(True),
+                                       generated.splitlines(True), "docs/sculpting.md",
+                                       "--format markdown")))
     events = names_in_source(root / "host/sculpt/session_event.cpp", "kind")
     table = command_table(args.program, env)
     commands = sorted(table)
     check(len(events) >= 9, f"the parser's events: only {events} found")
     check(len(commands) >= 30, f"the parser's commands: only {commands} found")
 
-    reference = reference_section((root / "docs/sculpting.md").read_text())
+    reference = reference_section(doc_path.read_text())
     check(reference != "", "docs/sculpting.md has no '## 8 ' section")
     blocks = re.findall(r"^```jsonl\n(.*?)^```", reference, re.M | re.S)
     check(len(blocks) >= 5, f"only {len(blocks)} ```jsonl examples")
