@@ -2,6 +2,9 @@
 
 #include <fstream>
 #include <iostream>
+#include <memory>
+
+#include "host/app/replay_timings.h"
 
 #include "host/sculpt/replay_session.h"
 #include "host/sculpt/session.h"
@@ -9,7 +12,16 @@
 namespace ballmouse::sculpt {
 
 int run_headless(const HeadlessOptions& options) {
-  // The mesh first: a file that cannot be opened stops the run before anything else.
+  // A timing file that cannot be written stops the run before any work is done.
+  std::unique_ptr<ReplayTimingFile> timings;
+  if (options.timings) {
+    timings = std::make_unique<ReplayTimingFile>(*options.timings);
+    if (!timings->error().empty()) {
+      std::cerr << "ballmouse-sculpt: --timings: " << timings->error() << '\n';
+      return 1;
+    }
+  }
+  // Then the mesh: a file that cannot be opened stops the run before the replay.
   Session session(options.replay.parent_path());
   if (options.open) {
     const ApplyResult opened = session.apply(load_file_event(*options.open));
@@ -25,7 +37,8 @@ int run_headless(const HeadlessOptions& options) {
     std::cerr << "ballmouse-sculpt: cannot open session log '" << options.replay.string() << "'\n";
     return 1;
   }
-  const ReplayResult replayed = replay_session(log, options.replay.string(), session, std::cerr);
+  const ReplayResult replayed = replay_session(log, options.replay.string(), session, std::cerr,
+                                               timings ? timings->observer() : nullptr);
   if (!replayed.ok) {
     std::cerr << "ballmouse-sculpt: " << replayed.error << '\n';
     return 1;
@@ -39,6 +52,12 @@ int run_headless(const HeadlessOptions& options) {
       std::cerr << "ballmouse-sculpt: " << notice << '\n';
     if (saved.kind != ApplyResult::Kind::done) {
       std::cerr << "ballmouse-sculpt: " << saved.message << '\n';
+      return 1;
+    }
+  }
+  if (timings) {
+    if (const std::string error = timings->commit(); !error.empty()) {
+      std::cerr << "ballmouse-sculpt: --timings: " << error << '\n';
       return 1;
     }
   }

@@ -6,10 +6,12 @@
 #include "host/app/headless.h"
 #include "host/app/run_sculptor.h"
 #include "host/app/sculptor_options.h"
+#include "host/sculpt/reuse_freed_memory.h"
 #include "host/sculpt/session_commands.h"
 #include "host/tools/command_line.h"
 
 int main(int argc, char** argv) {
+  ballmouse::sculpt::reuse_freed_memory();
   CLI::App app{
       "ballmouse-sculpt: sculpt a mesh with a 6-DOF device in one hand and the mouse in "
       "the other",
@@ -29,5 +31,6 @@ int main(int argc, char** argv) {
   headless.replay = *options.replay;
   headless.save = options.save;
   headless.ascii = options.ascii;
+  headless.timings = options.timings;
   return ballmouse::sculpt::run_headless(headless);
 }

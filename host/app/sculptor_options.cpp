@@ -125,6 +125,8 @@ bool given(const CLI::App& command, const std::string& name) {
 
 std::string mode_problem(const CLI::App& command, const SculptorOptions& options) {
   if (options.ascii && !options.save) return "--ascii does nothing without --save";
+  if (options.timings && !options.headless)
+    return "--timings does nothing without --headless: it times the headless replay";
   if (options.headless) {
     for (const auto& [name, shown] : kWindowOnly)
       if (given(command, name))
@@ -168,6 +170,9 @@ void add_sculptor_options(CLI::App& command, SculptorOptions& options) {
   command.add_option("--save", options.save,
                      "Write the mesh here after the replay (.obj, .off, .ply or .stl)");
   command.add_flag("--ascii", options.ascii, "Write --save as text PLY, STL or OFF");
+  command.add_option("--timings", options.timings,
+                     "With --headless: write how long each event of the replay took here, one "
+                     "JSON line per event");
   command.add_option(
       "--screenshot", options.screenshot,
       "Write the final frame's 3D view as PNG after the replay (overlays only with --overlays)");

@@ -18,9 +18,10 @@ struct WindowSize {
 
 struct SculptorOptions {
   bool headless = false;
-  bool ascii = false;                           // --headless: text PLY/STL/OFF
-  std::optional<std::filesystem::path> replay;  // session log to play
-  std::optional<std::filesystem::path> save;    // mesh written after the replay
+  bool ascii = false;                            // --headless: text PLY/STL/OFF
+  std::optional<std::filesystem::path> replay;   // session log to play
+  std::optional<std::filesystem::path> save;     // mesh written after the replay
+  std::optional<std::filesystem::path> timings;  // --headless: one JSON line per event
   std::optional<std::filesystem::path> screenshot;
   std::optional<std::filesystem::path> screenshot_window;  // the whole window, interface too
   // The view options (--stereo, --shading, ...) as the session commands they stand for, applied

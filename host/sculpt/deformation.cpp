@@ -7,6 +7,7 @@
 #include <queue>
 #include <utility>
 
+#include "host/sculpt/parallel_for.h"
 #include "host/sculpt/update_normals.h"
 
 namespace ballmouse::sculpt {
@@ -43,9 +44,13 @@ void assign_weights(const Mesh& mesh, const SpatialIndex& index, std::vector<uin
   const size_t vertex_count = mesh.n_vertices();
   weights.toward_offset.assign(vertex_count, 0.0f);
   if (mirror) weights.toward_mirror.assign(vertex_count, 0.0f);
-  selection.push_back(apex);
-  std::sort(selection.begin(), selection.end());
+  // The selection as a set with the apex in it; a selection of the session comes ascending.
+  if (!std::is_sorted(selection.begin(), selection.end()))
+    std::sort(selection.begin(), selection.end());
   selection.erase(std::unique(selection.begin(), selection.end()), selection.end());
+  if (const auto at = std::lower_bound(selection.begin(), selection.end(), apex);
+      at == selection.end() || *at != apex)
+    selection.insert(at, apex);
   const glm::dvec3 apex_rest = as_dvec3(points[apex]);
 
   std::vector<uint32_t> drivers;
@@ -56,7 +61,7 @@ void assign_weights(const Mesh& mesh, const SpatialIndex& index, std::vector<uin
     return std::fabs(distance) <= tolerance ? 0 : (distance > 0.0 ? 1 : -1);
   };
   if (!mirror) {
-    drivers = selection;
+    drivers = std::move(selection);
   } else {
     tolerance = mirror_tolerance(index);
     apex_side = side_of(apex) == 0 ? 1 : side_of(apex);
@@ -74,17 +79,28 @@ void assign_weights(const Mesh& mesh, const SpatialIndex& index, std::vector<uin
     drivers.erase(std::unique(drivers.begin(), drivers.end()), drivers.end());
   }
 
-  double r_max = 0.0;
-  for (const uint32_t v : drivers)
-    r_max = std::max(r_max, glm::length(as_dvec3(points[v]) - apex_rest));
+  auto distance = [&](uint32_t v) { return glm::length(as_dvec3(points[v]) - apex_rest); };
+  // The largest distance, each thread's part first (a maximum does not depend on the order).
+  std::vector<double> part_max(parallel_part_count(drivers.size()), 0.0);
+  parallel_parts(drivers.size(), [&](size_t part, size_t begin, size_t end) {
+    for (size_t k = begin; k < end; ++k)
+      part_max[part] = std::max(part_max[part], distance(drivers[k]));
+  });
+  const double r_max = *std::max_element(part_max.begin(), part_max.end());
+  // r_max = 0: everything at the apex's position moves by A (docs/sculpting.md §1.5).
+  auto weight_of = [&](uint32_t v) {
+    const double r = r_max > 0.0 ? distance(v) / r_max : 0.0;
+    return static_cast<float>(falloff_weight(falloff, r));
+  };
+  if (!mirror) {
+    parallel_for(drivers.size(), [&](size_t begin, size_t end) {
+      for (size_t k = begin; k < end; ++k)
+        weights.toward_offset[drivers[k]] = weight_of(drivers[k]);
+    });
+    return;
+  }
   for (const uint32_t v : drivers) {
-    // r_max = 0: everything at the apex's position moves by A (docs/sculpting.md §1.5).
-    const double r = r_max > 0.0 ? glm::length(as_dvec3(points[v]) - apex_rest) / r_max : 0.0;
-    const auto w = static_cast<float>(falloff_weight(falloff, r));
-    if (!mirror) {
-      weights.toward_offset[v] = w;
-      continue;
-    }
+    const float w = weight_of(v);
     if (side_of(v) == 0) {  // slides within the plane: w (A + R(A)) / 2
       weights.toward_offset[v] = w / 2.0f;
       weights.toward_mirror[v] = w / 2.0f;
@@ -210,6 +226,13 @@ Deformation begin_deformation(const Mesh& mesh, const MeshAdjacency& adjacency,
   Weights weights;
   assign_weights(mesh, index, selection, apex, falloff, mirror, weights,
                  deformation.unmatched_mirror_vertices);
+  const size_t moved_count =
+      std::count_if(weights.toward_offset.begin(), weights.toward_offset.end(),
+                    [](float w) { return w != 0.0f; }) +
+      (mirror ? weights.toward_offset.size() : 0);
+  deformation.moved.reserve(moved_count);
+  deformation.rest.reserve(moved_count);
+  deformation.weight.reserve(moved_count);
   for (uint32_t v = 0; v < weights.toward_offset.size(); ++v) {
     const float mirror_weight = mirror ? weights.toward_mirror[v] : 0.0f;
     if (weights.toward_offset[v] == 0.0f && mirror_weight == 0.0f) continue;
@@ -222,19 +245,26 @@ Deformation begin_deformation(const Mesh& mesh, const MeshAdjacency& adjacency,
   const Normal* normals = mesh.vertex_normals();
   deformation.shaded = normal_region(adjacency, deformation.moved);
   const size_t shaded_count = deformation.shaded.size();
-  deformation.rest_normals.reserve(shaded_count);
-  deformation.normal_base.reserve(shaded_count);
-  deformation.normal_slope.reserve(shaded_count);
-  for (const uint32_t v : deformation.shaded) {
-    const NormalTerms terms = normal_terms(points, adjacency, weights, v);
-    deformation.rest_normals.push_back(normals[v]);
-    deformation.normal_base.push_back(as_point(terms.base));
-    deformation.normal_slope.push_back(as_point(terms.slope));
-    if (mirror) {
-      deformation.normal_mirror_slope.push_back(as_point(terms.mirror_slope));
-      deformation.normal_cross.push_back(static_cast<float>(terms.cross));
-    }
+  deformation.rest_normals.resize(shaded_count);
+  deformation.normal_base.resize(shaded_count);
+  deformation.normal_slope.resize(shaded_count);
+  if (mirror) {
+    deformation.normal_mirror_slope.resize(shaded_count);
+    deformation.normal_cross.resize(shaded_count);
   }
+  parallel_for(shaded_count, [&](size_t begin, size_t end) {
+    for (size_t k = begin; k < end; ++k) {
+      const uint32_t v = deformation.shaded[k];
+      const NormalTerms terms = normal_terms(points, adjacency, weights, v);
+      deformation.rest_normals[k] = normals[v];
+      deformation.normal_base[k] = as_point(terms.base);
+      deformation.normal_slope[k] = as_point(terms.slope);
+      if (mirror) {
+        deformation.normal_mirror_slope[k] = as_point(terms.mirror_slope);
+        deformation.normal_cross[k] = static_cast<float>(terms.cross);
+      }
+    }
+  });
   deformation.moved_runs = runs_of(deformation.moved);
   deformation.shaded_runs = runs_of(deformation.shaded);
   return deformation;

@@ -5,7 +5,7 @@
 namespace ballmouse::sculpt {
 
 ReplayResult replay_session(std::istream& log, const std::string& name, Session& session,
-                            std::ostream& messages) {
+                            std::ostream& messages, const AppliedEventObserver& observer) {
   ReplayResult result;
   std::string line;
   size_t number = 0;
@@ -19,7 +19,9 @@ ReplayResult replay_session(std::istream& log, const std::string& name, Session&
       result.error = where + error;
       return result;
     }
+    const auto start = std::chrono::steady_clock::now();
     const ApplyResult applied = session.apply(event);
+    const auto took = std::chrono::steady_clock::now() - start;
     for (const std::string& notice : applied.notices)
       messages << where << notice << '\n';
     if (applied.kind == ApplyResult::Kind::failed) {
@@ -29,6 +31,7 @@ ReplayResult replay_session(std::istream& log, const std::string& name, Session&
     }
     if (applied.kind == ApplyResult::Kind::refused)
       messages << where << "refused: " << applied.message << '\n';
+    if (observer) observer(number, event, applied, took);
     ++result.events;
   }
   return result;

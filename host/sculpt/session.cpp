@@ -626,9 +626,10 @@ void Session::commit_deformation() {
     step.changes.emplace_back(std::move(change));
   deformation_selection_.clear();
   if (deformation_->offset != glm::dvec3(0.0)) {
+    // The deformation ends here: its arrays become the undo record instead of being copied.
     GeometryChange geometry;
-    geometry.vertices = deformation_->moved;
-    geometry.before = deformation_->rest;
+    geometry.vertices = std::move(deformation_->moved);
+    geometry.before = std::move(deformation_->rest);
     geometry.after.reserve(geometry.vertices.size());
     const Point* points = mesh_.points();
     for (const uint32_t v : geometry.vertices)

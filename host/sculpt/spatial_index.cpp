@@ -1,5 +1,7 @@
 #include "host/sculpt/spatial_index.h"
 
+#include <thread>
+
 namespace ballmouse::sculpt {
 namespace {
 
@@ -43,9 +45,12 @@ void build_spatial_index(const Mesh& mesh, const MeshAdjacency& adjacency, Spati
 
 void refit_spatial_index(const Mesh& mesh, SpatialIndex& index) {
   const Point* points = mesh.points();
+  // The two trees share nothing: the vertex tree on a second core.
+  std::thread vertices(
+      [&] { refit_bvh([&](uint32_t v) { return point_box(points, v); }, index.vertex_tree); });
   refit_bvh([&](uint32_t t) { return triangle_box(points, index.triangles[t]); },
             index.triangle_tree);
-  refit_bvh([&](uint32_t v) { return point_box(points, v); }, index.vertex_tree);
+  vertices.join();
 }
 
 }  // namespace ballmouse::sculpt

@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <glm/glm.hpp>
 
 #include "host/sculpt/face_vector_area.h"
+#include "host/sculpt/parallel_for.h"
 
 namespace ballmouse::sculpt {
 namespace {
@@ -51,38 +53,10 @@ std::vector<uint32_t> faces_around(const MeshAdjacency& adjacency,
   });
 }
 
-glm::vec3 vertex_area_sum(const Point* points, const MeshAdjacency& adjacency, uint32_t v) {
-  glm::vec3 sum(0.0f);
-  for (uint32_t k = adjacency.vertex_face_offsets[v]; k < adjacency.vertex_face_offsets[v + 1]; ++k)
-    sum += as_vec3(face_vector_area(points, adjacency, adjacency.vertex_faces[k]));
-  return sum;
-}
-
-}  // namespace
-
-void update_normals(const MeshAdjacency& adjacency, Mesh& mesh) {
-  const Point* points = mesh.points();
-  Normal* face_normals = mesh.property(mesh.face_normals_pph()).data_vector().data();
-  Normal* vertex_normals = mesh.property(mesh.vertex_normals_pph()).data_vector().data();
-  const auto face_count = static_cast<uint32_t>(adjacency.face_count());
-  std::vector<glm::vec3> areas(face_count);
-  for (uint32_t face = 0; face < face_count; ++face) {
-    areas[face] = as_vec3(face_vector_area(points, adjacency, face));
-    face_normals[face] = normalized_or_zero(areas[face]);
-  }
-  const size_t vertex_count = adjacency.vertex_count();
-  for (size_t v = 0; v < vertex_count; ++v) {
-    glm::vec3 sum(0.0f);
-    for (uint32_t k = adjacency.vertex_face_offsets[v]; k < adjacency.vertex_face_offsets[v + 1];
-         ++k)
-      sum += areas[adjacency.vertex_faces[k]];
-    vertex_normals[v] = normalized_or_zero(sum);
-  }
-}
-
-std::vector<uint32_t> normal_region(const MeshAdjacency& adjacency,
-                                    const std::vector<uint32_t>& moved) {
-  const std::vector<uint32_t> faces = faces_around(adjacency, moved);
+// moved and the vertices of the faces, ascending.
+std::vector<uint32_t> vertices_of(const MeshAdjacency& adjacency,
+                                  const std::vector<uint32_t>& moved,
+                                  const std::vector<uint32_t>& faces) {
   return ascending_set(adjacency.vertex_count(), moved.size() + 3 * faces.size(), [&](auto add) {
     for (const uint32_t v : moved)
       add(v);
@@ -92,15 +66,78 @@ std::vector<uint32_t> normal_region(const MeshAdjacency& adjacency,
   });
 }
 
-void update_normals(const MeshAdjacency& adjacency, const std::vector<uint32_t>& moved,
-                    Mesh& mesh) {
+// The normals of the faces and vertices (each list ascending; the faces are all those around
+// the vertices that changed), each face's vector area computed again for each of its vertices.
+void update_region_normals(const MeshAdjacency& adjacency, const std::vector<uint32_t>& faces,
+                           const std::vector<uint32_t>& vertices, Mesh& mesh) {
   const Point* points = mesh.points();
   Normal* face_normals = mesh.property(mesh.face_normals_pph()).data_vector().data();
   Normal* vertex_normals = mesh.property(mesh.vertex_normals_pph()).data_vector().data();
-  for (const uint32_t face : faces_around(adjacency, moved))
-    face_normals[face] = normalized_or_zero(as_vec3(face_vector_area(points, adjacency, face)));
-  for (const uint32_t v : normal_region(adjacency, moved))
-    vertex_normals[v] = normalized_or_zero(vertex_area_sum(points, adjacency, v));
+  parallel_for(faces.size(), [&](size_t begin, size_t end) {
+    for (size_t k = begin; k < end; ++k)
+      face_normals[faces[k]] =
+          normalized_or_zero(as_vec3(face_vector_area(points, adjacency, faces[k])));
+  });
+  parallel_for(vertices.size(), [&](size_t begin, size_t end) {
+    for (size_t i = begin; i < end; ++i) {
+      const uint32_t v = vertices[i];
+      glm::vec3 sum(0.0f);
+      for (uint32_t k = adjacency.vertex_face_offsets[v]; k < adjacency.vertex_face_offsets[v + 1];
+           ++k)
+        sum += as_vec3(face_vector_area(points, adjacency, adjacency.vertex_faces[k]));
+      vertex_normals[v] = normalized_or_zero(sum);
+    }
+  });
+}
+
+// Whether moved (ascending, no repeats) names every vertex.
+bool every_vertex(const MeshAdjacency& adjacency, const std::vector<uint32_t>& moved) {
+  return moved.size() == adjacency.vertex_count() &&
+         std::adjacent_find(moved.begin(), moved.end(), std::greater_equal<>()) == moved.end();
+}
+
+}  // namespace
+
+void update_normals(const MeshAdjacency& adjacency, Mesh& mesh) {
+  // Each face's vector area once, kept in its normal's place until the vertices have summed
+  // them: no array of the whole mesh to allocate (fresh memory is slow to touch).
+  const Point* points = mesh.points();
+  Normal* face_normals = mesh.property(mesh.face_normals_pph()).data_vector().data();
+  Normal* vertex_normals = mesh.property(mesh.vertex_normals_pph()).data_vector().data();
+  parallel_for(adjacency.face_count(), [&](size_t begin, size_t end) {
+    for (size_t face = begin; face < end; ++face)
+      face_normals[face] = face_vector_area(points, adjacency, static_cast<uint32_t>(face));
+  });
+  parallel_for(adjacency.vertex_count(), [&](size_t begin, size_t end) {
+    for (size_t v = begin; v < end; ++v) {
+      glm::vec3 sum(0.0f);
+      for (uint32_t k = adjacency.vertex_face_offsets[v]; k < adjacency.vertex_face_offsets[v + 1];
+           ++k)
+        sum += as_vec3(face_normals[adjacency.vertex_faces[k]]);
+      vertex_normals[v] = normalized_or_zero(sum);
+    }
+  });
+  parallel_for(adjacency.face_count(), [&](size_t begin, size_t end) {
+    for (size_t face = begin; face < end; ++face)
+      face_normals[face] = normalized_or_zero(as_vec3(face_normals[face]));
+  });
+}
+
+std::vector<uint32_t> normal_region(const MeshAdjacency& adjacency,
+                                    const std::vector<uint32_t>& moved) {
+  if (every_vertex(adjacency, moved)) return moved;
+  return vertices_of(adjacency, moved, faces_around(adjacency, moved));
+}
+
+void update_normals(const MeshAdjacency& adjacency, const std::vector<uint32_t>& moved,
+                    Mesh& mesh) {
+  // Every face and vertex: the same normals as recomputing each one's own.
+  if (every_vertex(adjacency, moved)) {
+    update_normals(adjacency, mesh);
+    return;
+  }
+  const std::vector<uint32_t> faces = faces_around(adjacency, moved);
+  update_region_normals(adjacency, faces, vertices_of(adjacency, moved, faces), mesh);
 }
 
 }  // namespace ballmouse::sculpt

@@ -1,8 +1,11 @@
 #!/usr/bin/env python3
 """ballmouse-sculpt --headless from the user's side: --open is the mesh the replay starts from,
 a bad --open file stops the run before anything is written, an option the mode would ignore is
-a usage error, and a save never shrinks a mesh unless a command removed something."""
+a usage error, a save never shrinks a mesh unless a command removed something, and --timings
+writes one line per event, stops the run first when it cannot write, and keeps its file when
+the replay fails."""
 import argparse
+import json
 import os
 import pathlib
 import shutil
@@ -172,5 +175,59 @@ for options, message in window_cases:
     check(result.returncode == 2 and message in result.stderr,
           f"{' '.join(map(str, options))}: {described(result)}")
 check(not (work / "state").exists(), "a usage error touched the state folder")
+
+# --timings FILE: one JSON line per applied event. Line 3 is blank, line 6 is refused (a redo
+# while a deformation runs).
+session = log("session.jsonl",
+              '{"ev":"viewport","w":800,"h":600}',
+              '{"ev":"cmd","name":"primitive","shape":"icosphere","level":3}',
+              '',
+              '{"ev":"cmd","name":"select-all","element":"vertex"}',
+              '{"ev":"cmd","name":"deform","apex":0,"offset":[0,0,0.2]}',
+              '{"ev":"cmd","name":"redo"}',
+              '{"ev":"key","key":"enter"}',
+              '{"ev":"motion","axes":[0,0,0,0,40,0]}')
+timings = work / "timings.jsonl"
+result = run("--headless", "--replay", session, "--timings", timings)
+check(result.returncode == 0 and result.stdout == "replayed 7 events: 642 vertices, 1280 faces\n",
+      f"--timings: {described(result)}")
+lines = timings.read_text().splitlines() if timings.exists() else []
+records = [json.loads(line) for line in lines]
+expected = [(1, "viewport", None, "done"), (2, "cmd", "primitive", "done"),
+            (4, "cmd", "select-all", "done"), (5, "cmd", "deform", "done"),
+            (6, "cmd", "redo", "refused"), (7, "key", None, "done"), (8, "motion", None, "done")]
+check([(r.get("line"), r.get("ev"), r.get("name"), r.get("outcome")) for r in records] == expected,
+      f"one line per event with its line, kind, name and outcome: {lines}")
+check(all(isinstance(r.get("ms"), (int, float)) and r["ms"] >= 0 for r in records),
+      f"every line has a duration in ms: {lines}")
+check(all(set(r) <= {"line", "ev", "name", "outcome", "ms"} for r in records),
+      f"nothing but the documented fields: {lines}")
+check(sorted(p.name for p in work.iterdir() if p.name.startswith(".timings")) == [],
+      "the partial file was left behind")
+
+# A FILE that cannot be written: exit 1 before anything runs, so --save writes nothing either.
+saved = work / "timed.ply"
+for target, reason in [(work / "no-such-folder" / "t.jsonl", "does not exist"),
+                       (work, "it is a folder")]:
+    result = run("--headless", "--replay", session, "--timings", target, "--save", saved)
+    check(result.returncode == 1 and result.stderr.startswith("ballmouse-sculpt: --timings: ") and
+          str(target) in result.stderr and reason in result.stderr and result.stdout == "",
+          f"--timings {target}: {described(result)}")
+    check(not saved.exists(), f"--timings {target}: the replay ran and saved anyway")
+
+# A replay that fails (line 2 is not an event) leaves an existing FILE as it was.
+broken = log("broken.jsonl", '{"ev":"viewport","w":800,"h":600}', 'not json')
+timings.write_text("kept\n")
+result = run("--headless", "--replay", broken, "--timings", timings)
+check(result.returncode == 1 and "broken.jsonl:2:" in result.stderr,
+      f"--timings with a broken log: {described(result)}")
+check(timings.read_text() == "kept\n", "a failed replay replaced the timing file")
+check(sorted(p.name for p in work.iterdir() if p.name.startswith(".timings")) == [],
+      "a failed replay left the partial file behind")
+
+# Only the headless replay is timed.
+result = run("--replay", session, "--timings", timings)
+check(result.returncode == 2 and "--timings does nothing without --headless" in result.stderr,
+      f"--timings without --headless: {described(result)}")
 
 check.finish()
