@@ -22,4 +22,3 @@ add_test(NAME sculpt.cli
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/sculpt_cli_test.py
                  --program $<TARGET_FILE:ballmouse-sculpt> --workdir ${CMAKE_CURRENT_BINARY_DIR}/cli)
 set_tests_properties(sculpt.cli PROPERTIES LABELS sculpt TIMEOUT 120)
-
