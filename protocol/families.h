@@ -19,6 +19,9 @@ struct FamilyRow {
   // The question a quiet device answers at once without changing anything (docs/protocols.md
   // §8.5); null for a family that says it is there by itself.
   size_t (*encode_presence_poll)(uint8_t* out, size_t capacity);
+  // The longest a moving device leaves between motion packets under the project's init (its
+  // maximum period): the link zeroes a device that goes silent while moving after three.
+  uint16_t data_period_ms;
 };
 
 // In detection order: on a tie the first wins (docs/protocols.md §8.3).

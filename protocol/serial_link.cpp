@@ -55,6 +55,16 @@ bool is_4000_class(Model model) {
   return model == Model::sb4000flx || model == Model::sb5000flxa;
 }
 
+// 1.5, 1.6: the 4000's init sends no `P`, so it keeps its reset MaxPulse.
+constexpr uint16_t kSpaceball4000MaxPulseMs = 1500;
+
+bool any_motion(const Event& event) {
+  for (const int16_t value : event.axes) {
+    if (value != 0) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 void SerialLink::start(bool compressed, uint32_t now_ms) {
@@ -136,6 +146,12 @@ void SerialLink::note_events(const EventBuffer& events, uint32_t now_ms) {
   for (uint8_t i = 0; i < events.count; ++i) {
     const Event& event = events.events[i];
     if (is_valid_packet(family_, event)) last_packet_ms_ = now_ms;
+    if (event.type == EventType::motion) {
+      const bool was_moving = moving_;
+      moving_ = any_motion(event);
+      // Worked out once a push starts, off the path of every byte.
+      if (moving_ && !was_moving) stopped_after_ms_ = stopped_after_ms();
+    }
     initializer_.on_event(event, now_ms);
     // The Spaceball initializer restarts by itself on `@1`; a SpaceOrb `R` needs a new start.
     const bool spaceorb_reset = family_ == Family::spaceorb && event.type == EventType::reset;
@@ -194,6 +210,9 @@ LinkStep::Kind SerialLink::next(uint32_t now_ms, bool output_idle, LinkStep& ste
   } else if (now_ms - last_packet_ms_ >= kGoneAfterMs) {
     lose(now_ms);
     step.kind = LinkStep::Kind::gone;
+  } else if (moving_ && now_ms - last_packet_ms_ >= stopped_after_ms_) {
+    moving_ = false;
+    step.kind = LinkStep::Kind::stopped;
   } else if (output_idle) {
     // One command at a time, and only onto an idle line, so a command never lands inside
     // another.
@@ -201,6 +220,13 @@ LinkStep::Kind SerialLink::next(uint32_t now_ms, bool output_idle, LinkStep& ste
     if (step.length > 0) step.kind = LinkStep::Kind::send;
   }
   return step.kind;
+}
+
+uint16_t SerialLink::stopped_after_ms() const {
+  const uint16_t period = family_ == Family::spaceball && is_4000_class(model())
+                              ? kSpaceball4000MaxPulseMs
+                              : family_row(family_)->data_period_ms;
+  return static_cast<uint16_t>(kStoppedAfterPeriods * period);
 }
 
 void SerialLink::start_round(uint32_t now_ms) {
@@ -258,11 +284,12 @@ void SerialLink::adopt(Family family, bool after_reset_banner, uint32_t now_ms) 
   last_poll_ms_ = now_ms;
   spaceorb_packets_ = spaceorb_.stats().packets;
   led_sent_ = false;  // a device just found has its LEDs off
+  moving_ = false;
 }
 
 void SerialLink::lose(uint32_t now_ms) {
   family_ = Family::unknown;
-  line_due_ = found_due_ = reinit_due_ = false;
+  line_due_ = found_due_ = reinit_due_ = moving_ = false;
   spaceball_.reset();
   magellan_.reset();
   spaceorb_.reset();

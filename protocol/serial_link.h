@@ -4,7 +4,8 @@
 // device sends by itself: docs/protocols.md §8.3), initialises it and keeps it initialised
 // (protocol/initializer.h), decodes its packets with the family's decoder, keeps asking a quiet
 // device whether it is there and counts it gone after 3 s without a valid packet (the presence
-// rule: docs/protocols.md §8.5). The family's particulars come from protocol/families.h.
+// rule: docs/protocols.md §8.5). A device that goes silent while moving is zeroed sooner, after
+// three of its data periods (8.5). The family's particulars come from protocol/families.h.
 //
 // A valid packet is one the device sent on purpose: one that yields an event other than a
 // malformed-packet error (for a Spaceball, whose splitter takes any CR-terminated bytes as a
@@ -42,6 +43,7 @@ struct LinkStep {
     not_found,      // a probe round found nothing; the next starts after the back-off
     reinitialised,  // the device lost its set-up without a reset banner; the init starts again
     gone,           // the device is counted gone: drop what is queued for it; probing restarts
+    stopped,        // the device went silent while moving: report zero motion; not gone yet
   };
   Kind kind;
   LineSetting line;  // set_line only
@@ -84,11 +86,17 @@ class SerialLink {
   // What the family's decoder knows of the device so far.
   DeviceInfo device() const;
   Model model() const { return device().model; }
+  // The last motion was non-zero and no stopped or gone step has zeroed it since.
+  bool moving() const { return moving_; }
 
   // The presence rule (docs/protocols.md §8.5).
   static constexpr uint32_t kGoneAfterMs = 3000;
   static constexpr uint32_t kPollAfterMs = 1000;
   static constexpr uint32_t kPollIntervalMs = 1000;
+  // Silence, in the device's data periods, after which a moving device is zeroed.
+  static constexpr uint16_t kStoppedAfterPeriods = 3;
+  // How long a moving device may stay silent before it is zeroed.
+  uint16_t stopped_after_ms() const;
 
  private:
   void start_round(uint32_t now_ms);
@@ -127,6 +135,8 @@ class SerialLink {
   uint32_t last_poll_ms_ = 0;
   bool led_wanted_ = false;
   bool led_sent_ = false;
+  bool moving_ = false;
+  uint16_t stopped_after_ms_ = 0;  // stopped_after_ms() when the push began
 };
 
 }  // namespace ballmouse

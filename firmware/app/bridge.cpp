@@ -134,11 +134,14 @@ bool Bridge::report_waiting(uint32_t now_ms) const {
 void Bridge::upkeep_task(uint32_t now_ms) {
   now_ms_ = now_ms;
   uart_task(now_ms);
-  if (link_.task(now_ms)) {
+  const DeviceLink::News news = link_.task(now_ms);
+  if (news != DeviceLink::News::none) {
     early_due_ = false;
-    // No device: zero motion and no buttons (docs/bridge.md §5).
+    // A silent or absent device: zero motion, and once gone no buttons (docs/bridge.md §5).
     const int16_t rest[kAxisCount] = {};
     pacer_.on_motion(rest);
+  }
+  if (news == DeviceLink::News::gone) {
     pacer_.on_buttons(0);
     chord_.on_device_lost();
   }

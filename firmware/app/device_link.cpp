@@ -9,7 +9,7 @@ void DeviceLink::start(uint32_t now_ms) {
   link_.start(false, now_ms);
 }
 
-bool DeviceLink::task(uint32_t now_ms) {
+DeviceLink::News DeviceLink::task(uint32_t now_ms) {
   LinkStep step;
   for (;;) {
     switch (link_.next(now_ms, uart_tx_free() >= kUartTxCapacity - 1, step)) {
@@ -19,15 +19,17 @@ bool DeviceLink::task(uint32_t now_ms) {
       case LinkStep::Kind::send:
         uart_write(step.bytes, step.length);
         break;
+      case LinkStep::Kind::stopped:
+        return News::stopped;
       case LinkStep::Kind::gone:
         uart_flush_tx();
-        return true;
+        return News::gone;
       case LinkStep::Kind::found:
       case LinkStep::Kind::not_found:
       case LinkStep::Kind::reinitialised:
         break;
       case LinkStep::Kind::wait:
-        return false;
+        return News::none;
     }
   }
 }

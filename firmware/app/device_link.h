@@ -24,8 +24,14 @@ class DeviceLink {
   void note_events(const EventBuffer& events, uint32_t now_ms) {
     link_.note_events(events, now_ms);
   }
-  // Carries out the link's steps. True when the device has just been counted gone.
-  bool task(uint32_t now_ms);
+  // What task() found that the reports must show.
+  enum class News : uint8_t {
+    none,
+    stopped,  // went silent while moving: zero the motion
+    gone,     // counted gone: zero the motion and release the buttons
+  };
+  // Carries out the link's steps.
+  News task(uint32_t now_ms);
   void set_host_led(bool on) { link_.set_host_led(on); }
   // The bridge prepares the packet's report with it while the line is idle (docs/bridge.md §5
   // allows 100 us from the packet's last byte).

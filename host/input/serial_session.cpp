@@ -79,8 +79,10 @@ void SerialSession::start(Clock::time_point now) {
 }
 
 std::chrono::milliseconds SerialSession::tick() const {
-  return link_.probing() || link_.state() == SerialLink::State::initialising ? kBusyTick
-                                                                             : kIdleTick;
+  // A moving device is watched closely, so that its silence is noticed in time.
+  return link_.probing() || link_.moving() || link_.state() == SerialLink::State::initialising
+             ? kBusyTick
+             : kIdleTick;
 }
 
 InputEvent SerialSession::make_event(InputEvent::Kind kind, Clock::time_point now) const {
@@ -144,6 +146,13 @@ void SerialSession::update(Clock::time_point now, std::vector<PortAction>& actio
         events.push_back(std::move(reset));
         continue;
       }
+      case LinkStep::Kind::stopped:
+        // Silent while moving (docs/protocols.md §8.5): whoever follows it must not run on.
+        if (connected_ && axes_ != decltype(axes_){}) {
+          axes_ = {};
+          events.push_back(make_event(InputEvent::Kind::motion, now));
+        }
+        continue;
       case LinkStep::Kind::gone:
         lose_device("no answer for " + std::to_string(SerialLink::kGoneAfterMs / 1000) +
                         " s; searching again",

@@ -2,6 +2,7 @@
 // decoding, the presence rule of docs/protocols.md §8.5) turned into PortActions and InputEvents.
 //
 // Motion and buttons are reported from the connected event on, once the init is done. A device
+// that goes silent while moving is reported at rest after three of its data periods; one
 // counted gone is reported disconnected, with whatever it held released, and probed for again.
 //
 // The caller (serial_source.cpp, or a test in simulated time) feeds received bytes to receive(),

@@ -8,8 +8,12 @@
 // counts. simavr charges no interrupt response or wake-up cycles (docs/testing.md §5.6.11), so the
 // figures are 4 to 8 cycles (0.25-0.5 us) better than silicon.
 //
+// Every changed packet the device sent in the run counts: the run goes on for a moment with the
+// cap held, so the last packets' reports can appear, and a changed packet whose report never
+// appears is named and fails the run.
+//
 // Usage: bridge_latency_bench [--seconds N] [model ...]   (default: every model, 20 s each)
-// Exits 1 when a worst case exceeds the 100 us.
+// Exits 1 when a worst case exceeds the 100 us, or a changed packet has no report.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -28,6 +32,8 @@ namespace {
 constexpr double kLimitMicroseconds = 100.0;
 constexpr Cycles kReadyWithin = milliseconds(12000);
 constexpr Cycles kStateStep = milliseconds(1);
+// Long enough for the reports of the run's last packet: a packet takes under 20 ms at 9600 baud.
+constexpr Cycles kDrain = milliseconds(50);
 
 // The cap's motion: for one second only the translation moves, for one second only the
 // rotation, then both, so that each report is sometimes the only one that changed.
@@ -54,6 +60,7 @@ struct Latencies {
   std::vector<double> first;   // the first changed report
   std::vector<double> second;  // the other one, when both changed
   int wrong = 0;               // a changed report whose values were not the packet's
+  int missing = 0;             // a changed packet with no report for a changed half
 };
 
 double percentile(std::vector<double> values, double fraction) {
@@ -75,9 +82,10 @@ bool measure(std::string_view model, Cycles duration, Latencies& latencies) {
   usb.stop_polling();
   std::vector<InputReport> reports;
   const Cycles start = bridge.board().now();
+  const Cycles end = start + duration;
   Cycles next_state = start;
-  while (bridge.board().now() < start + duration) {
-    if (bridge.board().now() >= next_state) {
+  while (bridge.board().now() < end + kDrain) {
+    if (bridge.board().now() >= next_state && bridge.board().now() < end) {
       bridge.serial().set_state(moving_state(family, bridge.board().now()));
       next_state += kStateStep;
     }
@@ -95,7 +103,7 @@ bool measure(std::string_view model, Cycles duration, Latencies& latencies) {
                        bridge.serial().device_output_times(), default_bridge_settings());
   for (std::size_t k = 1; k < expected.motion.size(); ++k) {
     const ExpectedMotion& packet = expected.motion[k];
-    if (packet.at < start) continue;
+    if (packet.at < start || packet.at >= end) continue;
     const auto& before = expected.motion[k - 1].hid;
     const bool translation = !std::equal(before.begin(), before.begin() + 3, packet.hid.begin());
     const bool rotation = !std::equal(before.begin() + 3, before.end(), packet.hid.begin() + 3);
@@ -113,7 +121,14 @@ bool measure(std::string_view model, Cycles duration, Latencies& latencies) {
       }
       if (changed.size() == static_cast<std::size_t>(translation + rotation)) break;
     }
-    if (changed.empty()) continue;
+    if (changed.size() != static_cast<std::size_t>(translation + rotation)) {
+      if (++latencies.missing <= 5) {
+        std::fprintf(stderr, "%s: the packet that ended at %.1f us has no report for its %s\n",
+                     std::string(model).c_str(), to_microseconds(packet.at - start),
+                     changed.empty() ? "change" : "second changed half");
+      }
+      if (changed.empty()) continue;
+    }
     for (const InputReport* report : changed) {
       std::int16_t axes[kAxisCount] = {};
       decode_axis_report(report->bytes.data(), report->bytes.size(), axes);
@@ -162,8 +177,9 @@ int main(int argc, char** argv) {
                   percentile(latencies.second, 1.0));
     }
     if (latencies.wrong) std::printf("   (%d reports with other values)", latencies.wrong);
+    if (latencies.missing) std::printf("   (%d packets without a report)", latencies.missing);
     std::printf("\n");
-    within_limit &= worst <= kLimitMicroseconds && latencies.wrong == 0;
+    within_limit &= worst <= kLimitMicroseconds && latencies.wrong == 0 && latencies.missing == 0;
   }
   return within_limit ? 0 : 1;
 }

@@ -1,9 +1,11 @@
 // Finding the device and keeping it (issue 3, "Detection and upkeep"): detection at power-up, a
 // device that powers up later, a device that only presses buttons or stays at rest, and the
-// 4000's mode refresh.
+// 4000's mode refresh, and a device unplugged while its cap is pushed.
 #include <gtest/gtest.h>
 
+#include "protocol/hid_reports.h"
 #include "protocol/magellan_commands.h"
+#include "protocol/serial_link.h"
 #include "protocol/spaceball_commands.h"
 #include "protocol/spaceorb_commands.h"
 #include "tests/firmware/bridge_test.h"
@@ -178,6 +180,84 @@ TEST_P(LateMagellanTest, IsFoundByTheNextProbeRound) {
 
 INSTANTIATE_TEST_SUITE_P(MagellanModels, LateMagellanTest,
                          testing::Values("magellan", "magellan-turbo", "spaceball5000"),
+                         model_test_name);
+
+// docs/protocols.md §8.5: a device unplugged while its cap is pushed is zeroed three of its data
+// periods after its last packet, and still counted gone 3 s after it. The periods are those the
+// project's init sets (docs/protocols.md §1.6 `P@r@r`, §2.7 `pAA`, §3.6 `P` for 33 ms); a 4000
+// keeps its 1.5 s MaxPulse, so only the presence rule zeroes it.
+Cycles data_period(Family family) {
+  switch (family) {
+    case Family::spaceball:
+      return milliseconds(50);
+    case Family::magellan:
+      return milliseconds(40);
+    default:
+      return milliseconds(33);
+  }
+}
+
+using SilentWhileMovingTest = PresenceTest;
+
+TEST_P(SilentWhileMovingTest, IsZeroedAfterThreeDataPeriodsAndGoneAfterThreeSeconds) {
+  ASSERT_NO_FATAL_FAILURE(start());
+  emulator::PhysicalState held;
+  held.raw = {
+      family() == Family::spaceball ? std::int16_t{3000} : std::int16_t{200}, 0, 0, 0, 0, 0};
+  bridge_.serial().set_state(held);
+  bridge_.run_for(milliseconds(1000));
+  const Cycles unplugged = bridge_.board().now();
+  bridge_.serial().unplug();
+  bridge_.run_for(milliseconds(4500));
+  // The end of the last whole packet: the unplug may cut one short.
+  const ExpectedReports sent_packets =
+      expected_reports(family(), bridge_.serial().device_output(),
+                       bridge_.serial().device_output_times(), default_bridge_settings());
+  ASSERT_FALSE(sent_packets.motion.empty());
+  const Cycles last_packet = sent_packets.motion.back().at;
+
+  Cycles zeroed_at = 0;
+  bool moved = false;
+  for (const InputReport& report : bridge_.usb().reports()) {
+    if (report.bytes[0] != kTranslationReportId) continue;
+    std::int16_t axes[kAxisCount] = {};
+    ASSERT_TRUE(decode_axis_report(report.bytes.data(), report.bytes.size(), axes));
+    const bool zero = axes[0] == 0 && axes[1] == 0 && axes[2] == 0;
+    if (!zero && report.readable_at < unplugged) moved = true;
+    EXPECT_FALSE(moved && zero && report.readable_at < last_packet)
+        << "zeroed at " << at_ms(report.readable_at) << " while the device was still sending";
+    EXPECT_FALSE(zeroed_at != 0 && !zero) << "motion after the zero at " << at_ms(zeroed_at);
+    if (zero && moved && report.readable_at > last_packet && zeroed_at == 0) {
+      zeroed_at = report.readable_at;
+    }
+  }
+  ASSERT_TRUE(moved) << "no motion while the cap was held";
+  ASSERT_NE(zeroed_at, 0u) << "never zeroed after the unplug";
+  const Cycles expected = last_packet + 3 * data_period(family());
+  // The bridge counts on its 1 ms clock from the byte's next whole millisecond.
+  EXPECT_GE(zeroed_at + milliseconds(1), expected) << "zeroed at " << at_ms(zeroed_at);
+  EXPECT_LE(zeroed_at, expected + milliseconds(3)) << "zeroed at " << at_ms(zeroed_at);
+
+  // Gone 3 s after the last byte; each probe round opens with the Spaceball's settle and reset
+  // (docs/protocols.md §8.4).
+  const std::string probe = encoded(spaceball_encode_probe_reset);
+  const auto& sent = bridge_.serial().sent_by_bridge();
+  Cycles probed_at = 0;
+  for (std::size_t i = 0; i + probe.size() <= sent.size() && probed_at == 0; ++i) {
+    bool match = sent[i].at > unplugged;
+    for (std::size_t j = 0; j < probe.size() && match; ++j)
+      match = sent[i + j].byte == static_cast<std::uint8_t>(probe[j]);
+    if (match) probed_at = sent[i].at;
+  }
+  const Cycles probe_due = last_packet + milliseconds(SerialLink::kGoneAfterMs) +
+                           milliseconds(Prober::kSpaceballSettleMs);
+  ASSERT_NE(probed_at, 0u) << "never probed again after the unplug";
+  EXPECT_GE(probed_at + milliseconds(1), probe_due) << "probed at " << at_ms(probed_at);
+  EXPECT_LE(probed_at, probe_due + milliseconds(10)) << "probed at " << at_ms(probed_at);
+}
+
+INSTANTIATE_TEST_SUITE_P(StreamingModels, SilentWhileMovingTest,
+                         testing::Values("2003", "3003", "magellan", "spaceball5000", "spaceorb"),
                          model_test_name);
 
 // docs/protocols.md §1.6 ([ARP]): a 4000 that reset by itself streams again only after `M`,

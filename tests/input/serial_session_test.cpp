@@ -1,6 +1,7 @@
 // The serial source's protocol side in simulated time, against every emulated model: the family
 // is found with the right line settings, the device is initialised, and the motion and buttons
-// that the script plays come out as InputEvents; resets, power cuts and garbage are survived.
+// that the script plays come out as InputEvents; resets, power cuts and garbage are survived;
+// a device silent while moving is reported at rest.
 #include "host/input/serial_session.h"
 
 #include <gtest/gtest.h>
@@ -38,6 +39,7 @@ struct Bench {
   std::vector<LineSetting> lines;  // every line change the session asked for
   std::string sent;                // every byte the session sent
   Micros now = 0;
+  Micros last_byte_at = 0;  // the last step the device sent anything in
 
   Bench(const std::string& model, const std::string& script, bool compressed = false)
       : device(emulator::make_device(model)), session(kPort, compressed) {
@@ -53,7 +55,9 @@ struct Bench {
     for (; now <= end; now += kMillisecond) {
       player->advance(now);
       device->advance(now);
-      session.receive(device->take_output(), at(now), events);
+      const std::string output = device->take_output();
+      if (!output.empty()) last_byte_at = now;
+      session.receive(output, at(now), events);
       session.update(at(now), actions, events);
       for (const PortAction& action : actions) {
         if (action.kind == PortAction::Kind::set_line) lines.push_back(action.line);
@@ -224,6 +228,48 @@ TEST(SerialSession, DeviceSwitchedOffIsReportedGoneWithItsButtonReleasedAndFound
   EXPECT_LT(gone_at, std::chrono::milliseconds(6000 + 3000 + 100));
   EXPECT_EQ(motion_states(bench.events), (std::vector<Axes>{{0, 0, 0, 0, 700, 0}, {}}));
 }
+
+// docs/protocols.md §8.5: a device switched off while its cap is pushed is reported at rest three
+// of its data periods after its last byte (the periods the project's init sets: §1.6 `P@r@r`,
+// §2.7 `pAA`, §3.6 `P`), and still counted gone 3 s after it.
+struct SilentWhileMoving {
+  const char* model;
+  Micros period;
+};
+
+void PrintTo(const SilentWhileMoving& silent, std::ostream* out) {
+  *out << silent.model;
+}
+
+class SilentWhileMovingDevice : public testing::TestWithParam<SilentWhileMoving> {};
+
+TEST_P(SilentWhileMovingDevice, IsReportedAtRestAfterThreeDataPeriodsAndGoneAfterThreeSeconds) {
+  Bench bench(GetParam().model,
+              "{\"t\":6.0,\"axes\":[300,0,0,0,0,0]}\n"
+              "{\"t\":7.0,\"event\":\"power-off\"}\n");
+  bench.run_until(7 * kSecond);
+  EXPECT_EQ(motion_states(bench.events), (std::vector<Axes>{{300, 0, 0, 0, 0, 0}}));
+  const Micros last_byte_at = bench.last_byte_at;
+  ASSERT_GT(last_byte_at, 6 * kSecond);
+  bench.run_until(11 * kSecond);
+
+  EXPECT_EQ(motion_states(bench.events), (std::vector<Axes>{{300, 0, 0, 0, 0, 0}, {}}));
+  const auto motion = bench.of_kind(InputEvent::Kind::motion);
+  ASSERT_FALSE(motion.empty());
+  const Micros expected = last_byte_at + 3 * GetParam().period;
+  EXPECT_EQ(motion.back()->time, at(expected)) << "the bench steps every millisecond";
+  const auto disconnected = bench.of_kind(InputEvent::Kind::disconnected);
+  ASSERT_EQ(disconnected.size(), 1u);
+  EXPECT_EQ(disconnected[0]->time, at(last_byte_at + 3 * kSecond));
+}
+
+INSTANTIATE_TEST_SUITE_P(Emulator, SilentWhileMovingDevice,
+                         testing::Values(SilentWhileMoving{"2003", 50 * kMillisecond},
+                                         SilentWhileMoving{"3003", 50 * kMillisecond},
+                                         SilentWhileMoving{"magellan", 40 * kMillisecond},
+                                         SilentWhileMoving{"magellan-turbo", 40 * kMillisecond},
+                                         SilentWhileMoving{"spaceball5000", 40 * kMillisecond},
+                                         SilentWhileMoving{"spaceorb", 33 * kMillisecond}));
 
 TEST(SerialSession, QuietDeviceAtRestIsAskedAndStaysConnected) {
   Bench bench("2003", kStill);

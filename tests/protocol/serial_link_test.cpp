@@ -1,10 +1,15 @@
 // The link cycle in simulated time, byte for byte: a device taken by its own packets, the
-// presence rule of docs/protocols.md §8.5 for each family, a Magellan that left its mode, and a
-// port with nothing on it.
+// presence rule of docs/protocols.md §8.5 for each family, a device silent while moving zeroed
+// after three data periods, a Magellan that left its mode, and a port with nothing on it.
 #include "protocol/serial_link.h"
+
+#include "protocol/magellan_wire.h"
+#include "protocol/spaceball_wire.h"
+#include "protocol/spaceorb_wire.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <functional>
 #include <string>
 #include <vector>
@@ -35,6 +40,33 @@ std::string spaceorb_k_packet() {
   const uint8_t check = static_cast<uint8_t>(('K' ^ period) & 0x7F);
   return std::string{'K', static_cast<char>(0x80 | period), static_cast<char>(0x80),
                      static_cast<char>(0x80), static_cast<char>(0x80 | check)};
+}
+
+// One motion packet of each family carrying `tx` on the first wire axis, the rest zero.
+std::string spaceball_motion_packet(int16_t tx) {
+  uint8_t payload[kSpaceballMotionLength - 1] = {};  // period, then six int16 (1.4)
+  spaceball_write_uint16(50 * 16, payload);
+  spaceball_write_uint16(static_cast<uint16_t>(tx), payload + 2);
+  uint8_t out[2 * sizeof payload + 2];
+  const size_t length = spaceball_encode_packet('D', payload, sizeof payload,
+                                                SpaceballCommMode::binary, out, sizeof out);
+  return std::string(reinterpret_cast<const char*>(out), length);
+}
+
+std::string magellan_motion_packet(int16_t tx) {
+  const int16_t values[kAxisCount] = {tx, 0, 0, 0, 0, 0};
+  uint8_t out[32];
+  const size_t length = magellan_encode_standard_motion(values, out, sizeof out);
+  return std::string(reinterpret_cast<const char*>(out), length);
+}
+
+std::string spaceorb_motion_packet(int16_t tx) {
+  const int16_t values[kAxisCount] = {tx, 0, 0, 0, 0, 0};
+  uint8_t packet[kSpaceOrbBallPacketLength] = {kSpaceOrbBallHeader, spaceorb_data_byte(0)};
+  spaceorb_pack_ball(values, packet + 2);
+  packet[kSpaceOrbBallPacketLength - 1] =
+      spaceorb_data_byte(spaceorb_check_byte(packet, kSpaceOrbBallPacketLength - 1));
+  return std::string(reinterpret_cast<const char*>(packet), sizeof packet);
 }
 
 // A link stepped every millisecond; `answer` plays the device: what it sends back, the next
@@ -162,6 +194,78 @@ TEST(SerialLink, SpaceOrbIsNeverAskedAndCountsPresentByItsKEverySecond) {
   EXPECT_EQ(bench.after_init(),
             (std::vector<Record>{{13000, Kind::gone, ""}, {13000, Kind::set_line, ""}}))
       << "gone 3 s after the last K at 10000 ms, nothing sent before";
+}
+
+// A device pushed for a second, one motion packet each data period, then silent: the link says
+// stopped three periods after the last packet, and gone 3 s after it.
+struct SilentWhileMoving {
+  std::string signature;  // what makes the link take the family
+  std::function<std::string(int16_t)> motion;
+  uint32_t period_ms;
+};
+
+void expect_stopped_after_three_periods(const SilentWhileMoving& device) {
+  Bench bench;
+  bench.receive(device.signature);
+  bench.run_until(999);
+  uint32_t last = 0;
+  for (uint32_t at = 1000; at <= 2000; at += device.period_ms) {
+    bench.run_until(at - 1);
+    bench.receive(device.motion(300));
+    EXPECT_TRUE(bench.link.moving());
+    last = at;
+  }
+  const size_t before = bench.steps.size();
+  bench.run_until(last + 3000);
+  std::vector<Record> after(bench.steps.begin() + static_cast<std::ptrdiff_t>(before),
+                            bench.steps.end());
+  ASSERT_GE(after.size(), 2u);
+  EXPECT_EQ(after[0], (Record{last + 3 * device.period_ms, Kind::stopped, ""}));
+  EXPECT_FALSE(bench.link.moving());
+  for (size_t i = 1; i < after.size(); ++i) {
+    EXPECT_NE(after[i].kind, Kind::stopped) << "stopped once only";
+  }
+  EXPECT_EQ(after.back().at, last + SerialLink::kGoneAfterMs) << "the presence rule still holds";
+  EXPECT_NE(std::find_if(after.begin(), after.end(),
+                         [](const Record& record) { return record.kind == Kind::gone; }),
+            after.end());
+}
+
+TEST(SerialLink, SpaceballSilentWhileMovingIsStoppedAfterThreeFiftyMsPeriods) {
+  expect_stopped_after_three_periods({"K@@\r", spaceball_motion_packet, 50});
+}
+
+TEST(SerialLink, MagellanSilentWhileMovingIsStoppedAfterThreeFortyMsPeriods) {
+  expect_stopped_after_three_periods({"k000\r", magellan_motion_packet, 40});
+}
+
+TEST(SerialLink, SpaceOrbSilentWhileMovingIsStoppedAfterThreeThirtyThreeMsPeriods) {
+  expect_stopped_after_three_periods({spaceorb_k_packet(), spaceorb_motion_packet, 33});
+}
+
+TEST(SerialLink, Spaceball4000KeepsItsMotionUntilGoneAsItsInitLeavesMaxPulseAt1500Ms) {
+  Bench bench;
+  bench.receive(".@A\r");  // a 4000's button packet names the model (docs/protocols.md §1.8)
+  bench.run_until(999);
+  bench.receive(spaceball_motion_packet(300));
+  bench.run_until(4000);
+  std::vector<Kind> kinds;
+  for (const Record& record : bench.after_init())
+    kinds.push_back(record.kind);
+  EXPECT_EQ(std::count(kinds.begin(), kinds.end(), Kind::stopped), 0);
+  EXPECT_EQ(std::count(kinds.begin(), kinds.end(), Kind::gone), 1);
+}
+
+TEST(SerialLink, DeviceThatCameToRestIsNotStoppedAgain) {
+  Bench bench;
+  bench.receive("k000\r");
+  bench.run_until(999);
+  bench.receive(magellan_motion_packet(300));
+  bench.run_until(1039);
+  bench.receive(magellan_motion_packet(0));  // the one zero packet at rest (2.4)
+  bench.run_until(2500);
+  for (const Record& record : bench.steps)
+    EXPECT_NE(record.kind, Kind::stopped);
 }
 
 TEST(SerialLink, NothingOnTheLineEndsTheRoundAndTheNextStartsAfterTheBackOff) {
