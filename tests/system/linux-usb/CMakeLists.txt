@@ -31,8 +31,10 @@ foreach(helper IN ITEMS attach evdev_dump)
     PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/linux-usb-guest)
 endforeach()
 
-# The seven checks of the guest, each a PASS or FAIL line, then a summary. About 45 s here with
-# the kernel cached, 65 s when it is fetched; it fails, never skips, without QEMU or the kernel.
+# The guest's checks, each a PASS or FAIL line, then a summary of those that ran. About 45 s here
+# with the kernel cached, 65 s when it is fetched; it fails, never skips, without QEMU or the
+# kernel. The limit leaves room for the first fetch of the 71 MB kernel package from a slow
+# mirror (about 250 kB/s) on top of the run.
 add_test(NAME linux-usb.qemu_guest
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/linux_usb_test.py
                  --server $<TARGET_FILE:linux_usb_bridge_server>
@@ -42,4 +44,4 @@ add_test(NAME linux-usb.qemu_guest
                  --spnav-client $<TARGET_FILE:spnav_client>
                  --init ${CMAKE_CURRENT_SOURCE_DIR}/guest/init.sh
                  --workdir ${CMAKE_CURRENT_BINARY_DIR}/work)
-set_tests_properties(linux-usb.qemu_guest PROPERTIES LABELS linux-usb TIMEOUT 120)
+set_tests_properties(linux-usb.qemu_guest PROPERTIES LABELS linux-usb TIMEOUT 600)

@@ -95,9 +95,19 @@ def run(command, **kwargs):
 
 # --- the kernel, from Debian, cached --------------------------------------------------------
 
-def kernel_abi():
+def apt_options(cache):
+    """The test's own package lists, once it has refreshed them: kept in its cache, so that a
+    refresh touches neither the system's lists nor anything else apt knows."""
+    lists = cache / "apt-lists"
+    if not lists.is_dir():
+        return []
+    return ["-o", f"Dir::State::Lists={lists}", "-o", "Dir::Cache::pkgcache=",
+            "-o", "Dir::Cache::srcpkgcache="]
+
+
+def kernel_abi(cache):
     try:
-        depends = run(["apt-cache", "depends", "linux-image-amd64"]).stdout
+        depends = run(["apt-cache", *apt_options(cache), "depends", "linux-image-amd64"]).stdout
     except (OSError, subprocess.CalledProcessError) as error:
         raise Failure(f"cannot ask apt which kernel linux-image-amd64 is: {error}")
     match = re.search(r"Depends: linux-image-(\S+-amd64)", depends)
@@ -107,42 +117,49 @@ def kernel_abi():
     return match.group(1)
 
 
-def refresh_package_lists():
+def refresh_package_lists(cache):
     """Old kernel versions leave the mirror: stale package lists name one that is gone."""
-    update = subprocess.run(["apt-get", "update", "-qq"], capture_output=True, text=True)
+    (cache / "apt-lists" / "partial").mkdir(parents=True, exist_ok=True)
+    update = subprocess.run(["apt-get", *apt_options(cache), "update", "-qq"],
+                            capture_output=True, text=True)
     if update.returncode != 0:
         print(f"apt-get update failed: {update.stderr.strip()}")
 
 
 def download_package(package, cache):
-    """The .deb of package in cache, downloaded (and once more after refreshing the package
-    lists) if it is not there yet."""
-    for attempt in range(2):
+    """The .deb of package in cache, downloaded if it is not there yet; None when the mirror
+    does not have it."""
+    debs = sorted(cache.glob(f"{package}_*.deb"))
+    if not debs:
+        download = subprocess.run(["apt-get", *apt_options(cache), "download", package],
+                                  cwd=cache, capture_output=True, text=True)
         debs = sorted(cache.glob(f"{package}_*.deb"))
-        if debs:
-            return debs[-1]
-        if attempt == 1:
-            refresh_package_lists()
-        download = subprocess.run(["apt-get", "download", package], cwd=cache,
-                                  capture_output=True, text=True)
-        debs = sorted(cache.glob(f"{package}_*.deb"))
-        if download.returncode == 0 and debs:
-            return debs[-1]
-    raise Failure(f"cannot download {package} from Debian: "
+        if download.returncode != 0 or not debs:
+            print(f"cannot download {package}: "
                   f"{download.stderr.strip() or download.stdout.strip()}")
+            return None
+    return debs[-1]
 
 
 def fetch_kernel(cache):
     """vmlinuz and the modules of MODULES for the current Debian ABI, unpacked once into the
-    cache (never installed) and reused from there."""
-    abi = kernel_abi()
-    unpacked = cache / abi
-    if (unpacked / "vmlinuz").exists():
-        print(f"kernel {abi}: cached in {unpacked}")
-        return abi, unpacked
+    cache (never installed) and reused from there. When the package lists name a kernel the
+    mirror no longer has, the test refreshes its own lists once and asks again."""
     cache.mkdir(parents=True, exist_ok=True)
-    started = time.monotonic()
-    deb = download_package(f"linux-image-{abi}", cache)
+    for attempt in range(2):
+        abi = kernel_abi(cache)
+        unpacked = cache / abi
+        if (unpacked / "vmlinuz").exists():
+            print(f"kernel {abi}: cached in {unpacked}")
+            return abi, unpacked
+        started = time.monotonic()
+        deb = download_package(f"linux-image-{abi}", cache)
+        if deb is not None:
+            break
+        if attempt == 0:
+            refresh_package_lists(cache)
+    else:
+        raise Failure("cannot download the kernel from Debian, even with fresh package lists")
     partial = pathlib.Path(tempfile.mkdtemp(prefix=f"{abi}.partial.", dir=cache))
     members = ["./boot/vmlinuz-" + abi] + [f"./lib/modules/{abi}/kernel/{m}" for m in MODULES]
     tar = subprocess.Popen(["tar", "-x", "-C", str(partial)] + members, stdin=subprocess.PIPE)
@@ -518,9 +535,11 @@ def check_guest(args, work, console, qemu_status, server_status):
         check_spacenavd(results, lines, decoded("spacenavd"))
     if (lines := section("led")) is not None:
         sent = (recorded / "led.bridge.bin").read_bytes()
-        # docs/bridge.md §4.4: on a 4000 the LED going on is a beep, the command S.
-        results.check("LED report: the emulated ball receives the beep",
-                      b"S" in sent and "written 04 01" in lines,
+        # docs/bridge.md §4.4, docs/protocols.md §1.6: on a 4000 the LED going on is one beep,
+        # the command S and its CR, sent once as a command of its own.
+        commands = [command + b"\r" for command in sent.split(b"\r")[:-1]]
+        results.check("LED report: the emulated ball receives the beep command S<CR>",
+                      commands.count(b"S\r") == 1 and "written 04 01" in lines,
                       f"the bridge sent {sent!r} after the report")
     if (lines := section("reattach")) is not None:
         check_reattach(results, lines, decoded("reattach"), server_log)
