@@ -16,6 +16,7 @@
 #include "host/emulator/device.h"
 #include "protocol/bridge_settings.h"
 #include "tests/firmware/harness/bridge_identity.h"
+#include "tests/firmware/harness/report_checks.h"
 #include "tests/firmware/harness/sessions.h"
 #include "tests/firmware/harness/simulated_bridge.h"
 
@@ -97,6 +98,18 @@ class BridgeWithDeviceTest : public BridgeTest,
   }
 
   Family family() const { return model_family(GetParam()); }
+
+  // The device is still served: a button pressed now comes through at once, as one report.
+  void expect_button_press_reported() {
+    emulator::PhysicalState pressed;
+    pressed.buttons = 1;
+    bridge_.serial().set_state(pressed);
+    bridge_.run_for(milliseconds(100));
+    const ReportStreams streams =
+        split_reports(bridge_.take_reports(), default_bridge_settings().personality);
+    ASSERT_EQ(streams.buttons.size(), 1u);
+    EXPECT_NE(streams.buttons[0].usages, 0u);
+  }
 };
 
 }  // namespace ballmouse::sim

@@ -90,14 +90,7 @@ TEST_P(PresenceTest, ADeviceAtRestIsNeverResetOrSilenced) {
   EXPECT_TRUE(bridge_.take_reports().empty());
 
   // Still there: the next button press comes through at once.
-  emulator::PhysicalState pressed;
-  pressed.buttons = 1;
-  bridge_.serial().set_state(pressed);
-  bridge_.run_for(milliseconds(100));
-  const ReportStreams streams =
-      split_reports(bridge_.take_reports(), default_bridge_settings().personality);
-  ASSERT_EQ(streams.buttons.size(), 1u);
-  EXPECT_NE(streams.buttons[0].usages, 0u);
+  expect_button_press_reported();
 }
 
 // docs/protocols.md §8.5: polled once a second after 1 s of silence (a 4000 also gets its mode

@@ -1,10 +1,12 @@
 // Nothing on the serial side hangs the bridge or its USB side (issue 3, "Robustness"): garbage,
-// line noise, a break, a pulled cable, a device switched off, a device swapped for another. The
+// a minute of it, line noise, a break, a pulled cable, a device switched off, a device swapped for
+// another, and a storm of USB bus resets. The
 // watchdog must not fire (checked after every test), USB stays enumerated and answers, and the
 // bridge finds its device again.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <random>
 
 #include "tests/firmware/bridge_test.h"
@@ -19,6 +21,8 @@ namespace {
 constexpr Cycles kGoneWithin = milliseconds(3500);
 // A device found again after it came back: the prober's back-off (at most 16 s) and a round.
 constexpr Cycles kFoundAgainWithin = milliseconds(25000);
+// tests/firmware/stack_test.cpp: what firmware/CMakeLists.txt keeps free of static RAM.
+constexpr std::size_t kStackBudget = 512;
 
 // Control transfers keep being answered while `stretch` of simulated time passes.
 void expect_usb_answers_throughout(SimulatedBridge& bridge, Cycles stretch) {
@@ -68,6 +72,50 @@ TEST_F(GarbageTest, RandomBytesAtFullRateNeverHangTheBridge) {
   bridge_.connect_device("4000flx");
   EXPECT_TRUE(bridge_.wait_until_device_ready(bridge_.board().now() + kFoundAgainWithin));
 }
+
+// A device that floods garbage at the line's full rate (9600 baud 8N1: 960 bytes a second, back
+// to back) for a whole minute: USB answers all along, the stack stays within its budget (static
+// RAM is fixed, so the stack is all the memory that could grow), and a device plugged in after
+// it is found.
+TEST_F(GarbageTest, AMinuteOfGarbageAtFullRateLeavesTheBridgeAsItWas) {
+  constexpr int kSeconds = 60;
+  ASSERT_NO_FATAL_FAILURE(enumerate());
+  std::mt19937 random(16);
+  std::string garbage;
+  for (int i = 0; i < 960 * kSeconds; ++i)
+    garbage += static_cast<char>(random() & 0xFF);
+  bridge_.serial().send_noise(garbage);
+  expect_usb_answers_throughout(bridge_, milliseconds(kSeconds * 1000 + 500));
+  const std::size_t stack = bridge_.board().stack_high_water();
+  std::printf("a minute of garbage: deepest stack use %zu bytes\n", stack);
+  EXPECT_LE(stack, kStackBudget);
+
+  bridge_.connect_device("3003");
+  EXPECT_TRUE(bridge_.wait_until_device_ready(bridge_.board().now() + kFoundAgainWithin));
+}
+
+// A USB reset storm (a hub or a host driver retrying): bus resets a few milliseconds apart, every
+// third in the middle of a control transfer. The bridge then enumerates and reports as before,
+// and the watchdog never fires (checked after every test).
+class UsbResetStormTest : public BridgeWithDeviceTest {};
+
+TEST_P(UsbResetStormTest, TwoHundredBusResetsThenEnumeratesAndReports) {
+  constexpr int kResets = 200;
+  ASSERT_NO_FATAL_FAILURE(start());
+  std::mt19937 random(16);
+  for (int i = 0; i < kResets; ++i) {
+    if (i % 3 == 0) {
+      bridge_.usb().control_read_abandoned(get_descriptor(kConfigurationDescriptor, 0, 255), 1);
+    }
+    bridge_.usb().bus_reset();
+    bridge_.run_for(milliseconds(1 + random() % 20));
+  }
+  ASSERT_NO_FATAL_FAILURE(enumerate());
+  expect_button_press_reported();
+}
+
+INSTANTIATE_TEST_SUITE_P(OneModelAFamily, UsbResetStormTest,
+                         testing::Values("4000flx", "magellan", "spaceorb"), model_test_name);
 
 class SerialFaultTest : public BridgeWithDeviceTest {
  protected:
