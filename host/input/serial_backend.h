@@ -5,6 +5,7 @@
 #pragma once
 
 #include <chrono>
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -18,6 +19,9 @@ namespace ballmouse::input::serial {
 constexpr int kBaudRate = 9600;
 // How long a write may wait for the driver to take its bytes.
 constexpr std::chrono::milliseconds kWriteTimeout{100};
+// The most one read_available() takes: a device that sends faster than the session decodes
+// (a flood of garbage on a pty) then waits in the driver's buffer instead of growing ours.
+constexpr std::size_t kReadRound = 4096;
 
 enum class FlowControl : std::uint8_t { none, xon_xoff, rts_cts };
 
@@ -43,7 +47,7 @@ class Backend {
   virtual int set_line(const LineParameters& line) = 0;
   // All of `bytes`, or ETIMEDOUT when the driver did not take them within kWriteTimeout.
   virtual int write(std::string_view bytes) = 0;
-  // Appends whatever is waiting, without blocking.
+  // Appends what is waiting, up to kReadRound bytes, without blocking.
   virtual int read_available(std::string& out) = 0;
   virtual int descriptor() const = 0;
 };

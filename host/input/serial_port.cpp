@@ -116,12 +116,14 @@ class LibserialportBackend final : public Backend {
 
   int read_available(std::string& out) override {
     char buffer[256];
-    for (;;) {
+    for (std::size_t taken = 0; taken < serial::kReadRound;) {
       const int count = sp_nonblocking_read(port_, buffer, sizeof buffer);
       if (count < 0) return sp_last_error_code();
       if (count == 0) return 0;
       out.append(buffer, static_cast<std::size_t>(count));
+      taken += static_cast<std::size_t>(count);
     }
+    return 0;
   }
 
   int descriptor() const override {

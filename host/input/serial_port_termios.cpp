@@ -73,16 +73,18 @@ class TermiosBackend final : public Backend {
 
   int read_available(std::string& out) override {
     char buffer[256];
-    for (;;) {
+    for (std::size_t taken = 0; taken < kReadRound;) {
       const ssize_t count = ::read(fd_, buffer, sizeof buffer);
       if (count > 0) {
         out.append(buffer, static_cast<std::size_t>(count));
+        taken += static_cast<std::size_t>(count);
       } else if (count == 0 || errno == EAGAIN || errno == EWOULDBLOCK) {
         return 0;  // nothing more for now; a hang-up is the poll's to report
       } else if (errno != EINTR) {
         return errno;
       }
     }
+    return 0;
   }
 
   int descriptor() const override { return fd_; }

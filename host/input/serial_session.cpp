@@ -16,6 +16,23 @@ std::uint32_t milliseconds(Clock::time_point now) {
       std::chrono::duration_cast<std::chrono::milliseconds>(now.time_since_epoch()).count());
 }
 
+// A noisy line or a flood of garbage gives a malformed packet every few bytes: the first is
+// reported at once, then at most one a second with the count of those not shown, so that the
+// events never outrun whoever reads them.
+constexpr std::chrono::seconds kMalformedReportInterval{1};
+
+bool reported_by_device(ErrorCode error) {
+  switch (error) {
+    case ErrorCode::device_error:
+    case ErrorCode::bad_command:
+    case ErrorCode::illegal_command:
+    case ErrorCode::framing_error:
+      return true;
+    default:
+      return false;
+  }
+}
+
 std::string error_text(const Event& event) {
   std::string text = error_name(event.error);
   if (event.error_bits) {
@@ -23,15 +40,8 @@ std::string error_text(const Event& event) {
     std::snprintf(code, sizeof code, " (code 0x%04X)", event.error_bits);
     text += code;
   }
-  switch (event.error) {
-    case ErrorCode::device_error:
-    case ErrorCode::bad_command:
-    case ErrorCode::illegal_command:
-    case ErrorCode::framing_error:
-      return "the device reports: " + text;
-    default:
-      return text + "; packet dropped";
-  }
+  return reported_by_device(event.error) ? "the device reports: " + text
+                                         : text + "; packet dropped";
 }
 
 }  // namespace
@@ -215,8 +225,21 @@ void SerialSession::handle(const Event& event, Clock::time_point now,
       }
       break;
     case EventType::error: {
+      if (!reported_by_device(event.error)) {
+        if (malformed_reported_ && now - last_malformed_report_ < kMalformedReportInterval) {
+          ++unreported_malformed_;
+          break;
+        }
+        malformed_reported_ = true;
+        last_malformed_report_ = now;
+      }
       InputEvent error = make_event(InputEvent::Kind::error, now);
       error.message = device_ + ": " + error_text(event);
+      if (unreported_malformed_ > 0 && !reported_by_device(event.error)) {
+        error.message += " (and " + std::to_string(unreported_malformed_) +
+                         " more malformed packets since the last one shown)";
+        unreported_malformed_ = 0;
+      }
       events.push_back(std::move(error));
       break;
     }

@@ -1,9 +1,10 @@
 // The protocol side of the serial source, without I/O: protocol/serial_link.h (probing, init,
 // decoding, the presence rule of docs/protocols.md §8.5) turned into PortActions and InputEvents.
 //
-// Motion and buttons are reported from the connected event on, once the init is done. A device
-// that goes silent while moving is reported at rest after three of its data periods; one
-// counted gone is reported disconnected, with whatever it held released, and probed for again.
+// Motion and buttons are reported from the connected event on, once the init is done; malformed
+// packets at most once a second, with the count of those not shown. A device that goes silent
+// while moving is reported at rest after three of its data periods; one counted gone is reported
+// disconnected, with whatever it held released, and probed for again.
 //
 // The caller (serial_source.cpp, or a test in simulated time) feeds received bytes to receive(),
 // calls update() at least every tick(), and carries out the PortActions in order.
@@ -65,6 +66,10 @@ class SerialSession {
   bool connected_ = false;
   std::array<std::int16_t, kAxisCount> axes_{};
   std::uint32_t buttons_ = 0;
+  // Malformed packets are reported at most once a second (serial_session.cpp).
+  bool malformed_reported_ = false;
+  Clock::time_point last_malformed_report_{};
+  std::uint32_t unreported_malformed_ = 0;
 };
 
 // "Spaceball 4000FLX", "Magellan/SpaceMouse", "SpaceOrb 360", ... for what the decoder knows.

@@ -345,6 +345,26 @@ TEST(SerialSession, NothingOnThePortIsReportedOnceAndProbedLessAndLessOften) {
   EXPECT_EQ(count(sent, "@RESET"), 5u);
 }
 
+TEST(SerialSession, AFloodOfMalformedPacketsIsReportedOnceASecondWithTheCountNotShown) {
+  Bench bench("4000flx", kStill);
+  bench.run_until(5 * kSecond);
+  ASSERT_TRUE(bench.session.connected());
+  bench.events.clear();
+  std::string flood;
+  for (int i = 0; i < 1000; ++i)
+    flood += "K@^x\r";  // a bad escape each (docs/protocols.md §8.2)
+  bench.session.receive(flood, at(bench.now), bench.events);
+  ASSERT_EQ(bench.events.size(), 1u) << "one report for the burst";
+  EXPECT_EQ(bench.events[0].message,
+            "Spaceball 4000FLX on /dev/ttyTEST: bad escape; packet dropped");
+  bench.events.clear();
+  bench.session.receive("K@^x\r", at(bench.now + kSecond), bench.events);
+  ASSERT_EQ(bench.events.size(), 1u);
+  EXPECT_EQ(bench.events[0].message,
+            "Spaceball 4000FLX on /dev/ttyTEST: bad escape; packet dropped (and 999 more "
+            "malformed packets since the last one shown)");
+}
+
 TEST(SerialSession, MalformedPacketIsOneErrorNamingThePortAndDecodingGoesOn) {
   Bench bench("4000flx", kStill);
   bench.run_until(5 * kSecond);

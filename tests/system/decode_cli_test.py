@@ -1,12 +1,16 @@
 #!/usr/bin/env python3
 """`ballmouse decode` as a user runs it: bytes in, exact JSON lines out, and clear failures."""
 import json
+import pathlib
 import subprocess
 import sys
 import tempfile
 
+sys.path.insert(0, str(pathlib.Path(__file__).parents[1] / "app"))
+from checks import Checks  # noqa: E402
+
 BALLMOUSE = sys.argv[1]
-failures = []
+check = Checks()
 
 
 def decode(data, *options):
@@ -17,9 +21,9 @@ def decode(data, *options):
 def expect_events(name, data, expected, *options):
     result = decode(data, *options)
     got = [json.loads(line) for line in result.stdout.decode().splitlines()]
-    if result.returncode != 0 or got != expected:
-        failures.append(f"{name}: exit {result.returncode}\n  expected {expected}\n  got      {got}"
-                        f"\n  stderr {result.stderr.decode()}")
+    check(result.returncode == 0 and got == expected,
+          f"{name}: exit {result.returncode}\n  expected {expected}\n  got      {got}"
+          f"\n  stderr {result.stderr.decode()}")
 
 
 def magellan_nibbles(value):
@@ -53,21 +57,17 @@ expect_events("bad escape then D", b"K@^x\r" + spaceball_d,
               "--protocol", "spaceball")
 
 result = subprocess.run([BALLMOUSE, "decode", "/nonexistent/stream.bin"], capture_output=True)
-if result.returncode == 0 or b"/nonexistent/stream.bin" not in result.stderr:
-    failures.append(f"unreadable file: exit {result.returncode}, stderr {result.stderr!r}")
+check(result.returncode != 0 and b"/nonexistent/stream.bin" in result.stderr,
+      f"unreadable file: exit {result.returncode}, stderr {result.stderr!r}")
 
 result = subprocess.run([BALLMOUSE, "decode", "--protocol", "serial", "-"], input=b"",
                         capture_output=True)
-if result.returncode == 0 or not result.stderr:
-    failures.append(f"bad --protocol: exit {result.returncode}, stderr {result.stderr!r}")
+check(result.returncode != 0 and result.stderr,
+      f"bad --protocol: exit {result.returncode}, stderr {result.stderr!r}")
 
 with tempfile.NamedTemporaryFile() as empty:
     result = subprocess.run([BALLMOUSE, "decode", empty.name], capture_output=True)
-    if result.returncode != 0 or result.stdout:
-        failures.append(f"empty file: exit {result.returncode}, stdout {result.stdout!r}")
+    check(result.returncode == 0 and not result.stdout,
+          f"empty file: exit {result.returncode}, stdout {result.stdout!r}")
 
-for failure in failures:
-    print("FAIL:", failure, file=sys.stderr)
-checks = 8
-print(f"{checks - len(failures)} passed, {len(failures)} failed")
-sys.exit(1 if failures else 0)
+check.finish()
