@@ -107,6 +107,8 @@ bool RecoveryStore::has_work() const {
 }
 
 std::string RecoveryStore::restore(Document& document, std::vector<std::string>& notices) {
+  // What failed to restore leaves the new document the start began with.
+  const std::filesystem::path base = document.base_directory();
   std::ifstream events(directory_ / kEventsFile);
   std::string why_not_events = events ? replay_events(events, document) : "it cannot be read";
   if (why_not_events.empty()) {
@@ -117,13 +119,18 @@ std::string RecoveryStore::restore(Document& document, std::vector<std::string>&
   std::error_code code;
   std::filesystem::copy_file(directory_ / kMeshFile, directory_ / kBaseMeshFile,
                              std::filesystem::copy_options::overwrite_existing, code);
-  if (code) return "cannot restore: the events (" + why_not_events + ") and the mesh failed";
+  if (code) {
+    document.start_over(base);
+    return set_aside("cannot restore: the events (" + why_not_events + ") and the mesh failed");
+  }
   document.start_over(directory_);
   nlohmann::json arguments = {{"path", (directory_ / kBaseMeshFile).string()}};
   const sculpt::ApplyResult loaded =
       document.apply({std::nullopt, sculpt::CommandEvent{"load", std::move(arguments)}});
-  if (loaded.kind != sculpt::ApplyResult::Kind::done)
-    return "cannot restore the mesh: " + loaded.message;
+  if (loaded.kind != sculpt::ApplyResult::Kind::done) {
+    document.start_over(base);
+    return set_aside("cannot restore the mesh: " + loaded.message);
+  }
   notices.push_back("restored the mesh only; the session's events could not be replayed (" +
                     why_not_events + ")");
   return {};
@@ -142,6 +149,25 @@ std::string RecoveryStore::save(const Document& document) {
       !error.empty())
     return error;
   return write_file_atomically(directory_ / kEventsFile, text.str());
+}
+
+std::string RecoveryStore::set_aside(const std::string& why) {
+  std::error_code code;
+  std::filesystem::path aside;
+  for (int n = 1; aside.empty() || std::filesystem::exists(aside, code); ++n)
+    aside = directory_ / ("unrestorable-" + std::to_string(n));
+  std::filesystem::create_directory(aside, code);
+  for (const char* name : {kEventsFile, kMeshFile}) {
+    if (!code && std::filesystem::exists(directory_ / name, code))
+      std::filesystem::rename(directory_ / name, aside / name, code);
+  }
+  if (code) {
+    remove();
+    return why + "; setting the recovery files aside failed (" + code.message() +
+           "), so they are removed";
+  }
+  std::filesystem::remove(directory_ / kBaseMeshFile, code);
+  return why + "; the recovery files are set aside in '" + aside.string() + "'";
 }
 
 void RecoveryStore::remove() {

@@ -32,7 +32,9 @@ class RecoveryStore {
   /// Makes the document the recovered work.
   ///
   /// @param[out] notices  what the user should know (e.g. that only the mesh came back)
-  /// @return why nothing could be restored, or empty
+  /// @return why nothing could be restored, or empty; then the files that could not be
+  ///         restored are set aside in a folder beside them (named in the message), so the next
+  ///         start neither offers them again nor overwrites them
   std::string restore(Document& document, std::vector<std::string>& notices);
 
   /// Writes the document's events and mesh.
@@ -46,6 +48,9 @@ class RecoveryStore {
   const std::filesystem::path& directory() const { return directory_; }
 
  private:
+  /// Moves the recovery files into a new folder beside them; `why` with where they went.
+  std::string set_aside(const std::string& why);
+
   std::filesystem::path directory_;
   int lock_ = -1;
 };

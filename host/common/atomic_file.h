@@ -16,14 +16,19 @@ class ReplacementFile {
   ReplacementFile(const ReplacementFile&) = delete;
   ReplacementFile& operator=(const ReplacementFile&) = delete;
 
-  /// @return false once anything failed; error() says what, naming the file
+  /// @return false once anything failed; error() says what, naming the file, and that the old
+  ///         one is kept
   bool write(std::string_view bytes);
   /// Flushes the file to disk and renames it over `path`.
-  /// @return why it failed (naming the file), or empty; on failure `path` is untouched
+  /// @return why it failed (naming the file, and saying that the old one is kept), or empty;
+  ///         on failure `path` is untouched
   std::string commit();
   const std::string& error() const { return error_; }
 
  private:
+  // Sets error(): what failed on which path, from errno, and that `path_` is as it was.
+  void fail(const char* what, const std::filesystem::path& path);
+
   std::filesystem::path path_;
   std::filesystem::path temporary_;
   int fd_ = -1;

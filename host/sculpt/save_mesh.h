@@ -13,9 +13,9 @@ struct SaveOptions {
   bool binary = true;  // PLY, STL and OFF; OBJ is always text
 };
 
-/// Encodes arrays in the format of path's extension, writes a temporary file in the same
-/// directory, flushes it to disk and renames it over path. On failure path is untouched and the
-/// temporary file removed.
+/// Encodes arrays in the format of path's extension and writes them with
+/// write_file_atomically (host/common/atomic_file.h): on failure path is untouched, the
+/// temporary file removed, and the error says that the old file is kept.
 ///
 /// @param[in] arrays    points and faces
 /// @param[in] path      destination; .obj, .off, .ply or .stl

@@ -6,6 +6,14 @@ add_test(NAME tools.decode_cli
                  $<TARGET_FILE:ballmouse>)
 set_tests_properties(tools.decode_cli PROPERTIES LABELS tools)
 
+# Saves that cannot finish: a full disk and a read-only folder (tmpfs in a private mount
+# namespace), and SIGKILL at spread moments of a save.
+add_test(NAME tools.save_faults
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/save_faults_test.py
+                 --ballmouse $<TARGET_FILE:ballmouse>
+                 --workdir ${CMAKE_CURRENT_BINARY_DIR}/save-faults)
+set_tests_properties(tools.save_faults PROPERTIES LABELS tools TIMEOUT 120)
+
 # Exit statuses, messages, --version and JSON lines of both programs, from the user's side.
 set(sculpt_program)
 if(TARGET ballmouse-sculpt)
