@@ -7,6 +7,7 @@ project(ballmouse VERSION 0.1.0 LANGUAGES C CXX)
 
 option(BALLMOUSE_WERROR "Treat compiler warnings as errors" OFF)
 option(BALLMOUSE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(BALLMOUSE_TSAN "Build with ThreadSanitizer (the tsan preset: the threads' tests)" OFF)
 option(BALLMOUSE_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 option(BALLMOUSE_FIRMWARE "Build the AVR side (needs gcc-avr and avr-libc)" ON)
 option(BALLMOUSE_SCULPT "Build the sculpt core and ballmouse-sculpt (needs OpenMesh and GLM)" ON)
@@ -26,6 +27,10 @@ if(BALLMOUSE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
                       -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(BALLMOUSE_TSAN)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 
 # Programs land directly in build/ (tools, docs and checks rely on build/ballmouse).

@@ -18,6 +18,9 @@ if(BALLMOUSE_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   set(pty_preload ${asan_runtime}:${pty_preload})
 endif()
 set(pty_tests serial_port_libserialport_test)
+# The tests whose sources run threads that share state with the caller's: the tsan preset runs
+# these under ThreadSanitizer.
+set(thread_tests device_thread_test serial_source_test replay_source_test hid_source_test)
 
 # These run against the real bridge firmware through the test-only hidapi, so they exist only
 # where the firmware is built.
@@ -34,10 +37,20 @@ foreach(source IN LISTS input_test_sources)
   target_link_libraries(${name} PRIVATE ballmouse_input ballmouse_emulator ballmouse_protocol
                         GTest::gtest GTest::gtest_main)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
-  set(test_properties LABELS input)
+  # gtest_discover_tests flattens a list of labels, so a test has one: in the tsan build the
+  # threads' tests are the label threads, which its test preset runs.
+  if(BALLMOUSE_TSAN AND name IN_LIST thread_tests)
+    set(test_properties LABELS threads)
+  else()
+    set(test_properties LABELS input)
+  endif()
   if(name IN_LIST pty_tests)
     add_dependencies(${name} pty_ioctl_shim)
     list(APPEND test_properties ENVIRONMENT LD_PRELOAD=${pty_preload})
+  endif()
+  # The sculptor's device thread over the input sources: its one source file, without the GUI.
+  if(name STREQUAL "device_thread_test")
+    target_sources(${name} PRIVATE ${PROJECT_SOURCE_DIR}/host/app/device_thread.cpp)
   endif()
   # The test-only hidapi, in place of libhidapi.
   if(name IN_LIST firmware_tests)
@@ -62,6 +75,13 @@ add_test(NAME input.monitor_cli
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/monitor_cli_test.py
                  --ballmouse $<TARGET_FILE:ballmouse>)
 set_tests_properties(input.monitor_cli PROPERTIES LABELS input TIMEOUT 120)
+
+# A pty flooded with garbage at full speed for 10 s under `ballmouse monitor --serial`: it keeps
+# up and its memory stays flat (the issue's minute: serial_flood_test.py --seconds 60).
+add_test(NAME input.serial_flood
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/serial_flood_test.py
+                 --ballmouse $<TARGET_FILE:ballmouse> --seconds 10)
+set_tests_properties(input.serial_flood PROPERTIES LABELS input TIMEOUT 60)
 
 # The spacenavd client source against a real spacenavd reading the emulator: it starts a daemon,
 # so it is a system test, run in a private mount namespace (run_in_private_run.sh).
