@@ -49,8 +49,8 @@ std::string spaceorb_d_packet(const std::array<int, 6>& values) {
 }
 
 // Spaceball (§1.4): D, period 0x0010, Tx Ty Tz Rx Ry Rz = 4000 −2000 8000 800 −320 1600 as
-// big-endian int16 (no byte needs an escape), CR. Canonical = wire (§5). Scaled (bridge.md §4.2,
-// half away from zero): 4000·2867/2^16 = 174.99 → 175, −87.49 → −87, 349.98 → 350;
+// big-endian int16 (no byte needs an escape), CR. Canonical = wire (§5). Scaled half away from
+// zero (docs/bridge.md §4.2): 4000·2867/2^16 = 174.99 → 175, −87.49 → −87, 349.98 → 350;
 // 800·7/2^5 = 175, −70, 350. USB frame (§4.1): X = tx 175, Y = −tz −350, Z = −ty 87,
 // Rx = rx 175, Ry = −rz −350, Rz = −ry 70.
 //
