@@ -111,6 +111,22 @@ size_t magellan_led(Model, bool on, uint8_t* out, size_t capacity) {
   return magellan_encode_leds(on ? kAllLeds : 0, out, capacity);
 }
 
+// 1.6: `P@r@r` sets MaxPulse to 50 ms; the 4000's init sends no `P`, so it keeps the 1500 ms
+// it resets to (1.5).
+uint16_t spaceball_data_period(Model model) {
+  return model == Model::sb4000flx || model == Model::sb5000flxa ? 1500 : 50;
+}
+
+// 2.3: the init's `pAA` sets the maximum period to 40 ms.
+uint16_t magellan_data_period(Model) {
+  return 40;
+}
+
+// 3.6: `P` for 33 ms.
+uint16_t spaceorb_data_period(Model) {
+  return 33;
+}
+
 }  // namespace
 
 // The fields in FamilyRow's order, each named where a bare value would not say what it is.
@@ -137,6 +153,7 @@ const FamilyRow kFamilies[kFamilyCount] BALLMOUSE_FLASH = {
         {2867, 16},  // translation: +-8000 (1.9) to 349.98
         {7, 5},      // rotation: +-1600 (1.9) to 350
         kIdentityAxisMap,
+        spaceball_data_period,
     },
     {
         Family::magellan,
@@ -159,6 +176,7 @@ const FamilyRow kFamilies[kFamilyCount] BALLMOUSE_FLASH = {
         {7, 3},  // +-400 (2.3) to 350, both formats
         {7, 3},
         kMagellanAxisMap,
+        magellan_data_period,
     },
     {
         Family::spaceorb,
@@ -180,6 +198,7 @@ const FamilyRow kFamilies[kFamilyCount] BALLMOUSE_FLASH = {
         {353, 9},  // +-508 (3.4) to 350.24
         {353, 9},
         kIdentityAxisMap,
+        spaceorb_data_period,
     },
 };
 

@@ -104,6 +104,10 @@ struct FamilyRow {
   AxisScale rotation_scale;
   // The decoder's default map from wire order to the canonical frame (docs/protocols.md §5).
   AxisMap wire_axis_map;
+  // The longest a moving device of this model leaves between motion packets under the
+  // project's init (its maximum period): the link zeroes one that goes silent while moving after
+  // three (docs/protocols.md §8.5).
+  uint16_t (*data_period_ms)(Model model);
 };
 
 struct ModelRow {

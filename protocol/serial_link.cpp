@@ -10,6 +10,13 @@ bool is_device_error(ErrorCode error) {
          error == ErrorCode::illegal_command || error == ErrorCode::framing_error;
 }
 
+bool any_motion(const Event& event) {
+  for (const int16_t value : event.axes) {
+    if (value != 0) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 void SerialLink::start(bool compressed, uint32_t now_ms) {
@@ -89,6 +96,12 @@ void SerialLink::note_events(const EventBuffer& events, uint32_t now_ms) {
   for (uint8_t i = 0; i < events.count; ++i) {
     const Event& event = events.events[i];
     if (is_valid_packet(event)) last_packet_ms_ = now_ms;
+    if (event.type == EventType::motion) {
+      const bool was_moving = moving_;
+      moving_ = any_motion(event);
+      // Worked out once a push starts, off the path of every byte.
+      if (moving_ && !was_moving) stopped_after_ms_ = stopped_after_ms();
+    }
     initializer_.on_event(event, now_ms);
     const bool restart = reset_restarts_init && event.type == EventType::reset;
     const bool silent_loss =
@@ -130,6 +143,9 @@ LinkStep::Kind SerialLink::next(uint32_t now_ms, bool output_idle, LinkStep& ste
   } else if (now_ms - last_packet_ms_ >= kGoneAfterMs) {
     lose(now_ms);
     step.kind = LinkStep::Kind::gone;
+  } else if (moving_ && now_ms - last_packet_ms_ >= stopped_after_ms_) {
+    moving_ = false;
+    step.kind = LinkStep::Kind::stopped;
   } else if (output_idle) {
     // One command at a time, and only onto an idle line, so a command never lands inside
     // another.
@@ -137,6 +153,11 @@ LinkStep::Kind SerialLink::next(uint32_t now_ms, bool output_idle, LinkStep& ste
     if (step.length > 0) step.kind = LinkStep::Kind::send;
   }
   return step.kind;
+}
+
+uint16_t SerialLink::stopped_after_ms() const {
+  const uint16_t period = flash_read(&row_->data_period_ms)(model());
+  return static_cast<uint16_t>(kStoppedAfterPeriods * period);
 }
 
 void SerialLink::start_round(uint32_t now_ms) {
@@ -195,12 +216,13 @@ void SerialLink::adopt(Family family, bool after_reset_banner, uint32_t now_ms) 
   last_poll_ms_ = now_ms;
   accepted_packets_ = flash_read(&row_->decoder.stats)(decoders_).packets;
   led_sent_ = false;  // a device just found has its LEDs off
+  moving_ = false;
 }
 
 void SerialLink::lose(uint32_t now_ms) {
   family_ = Family::unknown;
   row_ = nullptr;
-  line_due_ = found_due_ = reinit_due_ = false;
+  line_due_ = found_due_ = reinit_due_ = moving_ = false;
   for (const FamilyRow& row : kFamilies)
     flash_read (&row.decoder.reset)(decoders_);
   failed_rounds_ = 0;

@@ -17,6 +17,23 @@ std::uint32_t milliseconds(Clock::time_point now) {
       std::chrono::duration_cast<std::chrono::milliseconds>(now.time_since_epoch()).count());
 }
 
+// A noisy line or a flood of garbage gives a malformed packet every few bytes: the first is
+// reported at once, then at most one a second with the count of those not shown, so that the
+// events never outrun whoever reads them.
+constexpr std::chrono::seconds kMalformedReportInterval{1};
+
+bool reported_by_device(ErrorCode error) {
+  switch (error) {
+    case ErrorCode::device_error:
+    case ErrorCode::bad_command:
+    case ErrorCode::illegal_command:
+    case ErrorCode::framing_error:
+      return true;
+    default:
+      return false;
+  }
+}
+
 std::string error_text(const Event& event) {
   std::string text = error_name(event.error);
   if (event.error_bits) {
@@ -24,15 +41,8 @@ std::string error_text(const Event& event) {
     std::snprintf(code, sizeof code, " (code 0x%04X)", event.error_bits);
     text += code;
   }
-  switch (event.error) {
-    case ErrorCode::device_error:
-    case ErrorCode::bad_command:
-    case ErrorCode::illegal_command:
-    case ErrorCode::framing_error:
-      return "the device reports: " + text;
-    default:
-      return text + "; packet dropped";
-  }
+  return reported_by_device(event.error) ? "the device reports: " + text
+                                         : text + "; packet dropped";
 }
 
 }  // namespace
@@ -56,8 +66,10 @@ void SerialSession::start(Clock::time_point now) {
 }
 
 std::chrono::milliseconds SerialSession::tick() const {
-  return link_.probing() || link_.state() == SerialLink::State::initialising ? kBusyTick
-                                                                             : kIdleTick;
+  // A moving device is watched closely, so that its silence is noticed in time.
+  return link_.probing() || link_.moving() || link_.state() == SerialLink::State::initialising
+             ? kBusyTick
+             : kIdleTick;
 }
 
 InputEvent SerialSession::make_event(InputEvent::Kind kind, Clock::time_point now) const {
@@ -121,6 +133,13 @@ void SerialSession::update(Clock::time_point now, std::vector<PortAction>& actio
         events.push_back(std::move(reset));
         continue;
       }
+      case LinkStep::Kind::stopped:
+        // Silent while moving (docs/protocols.md §8.5): whoever follows it must not run on.
+        if (connected_ && axes_ != decltype(axes_){}) {
+          axes_ = {};
+          events.push_back(make_event(InputEvent::Kind::motion, now));
+        }
+        continue;
       case LinkStep::Kind::gone:
         lose_device("no answer for " + std::to_string(SerialLink::kGoneAfterMs / 1000) +
                         " s; searching again",
@@ -183,8 +202,21 @@ void SerialSession::handle(const Event& event, Clock::time_point now,
       }
       break;
     case EventType::error: {
+      if (!reported_by_device(event.error)) {
+        if (malformed_reported_ && now - last_malformed_report_ < kMalformedReportInterval) {
+          ++unreported_malformed_;
+          break;
+        }
+        malformed_reported_ = true;
+        last_malformed_report_ = now;
+      }
       InputEvent error = make_event(InputEvent::Kind::error, now);
       error.message = device_ + ": " + error_text(event);
+      if (unreported_malformed_ > 0 && !reported_by_device(event.error)) {
+        error.message += " (and " + std::to_string(unreported_malformed_) +
+                         " more malformed packets since the last one shown)";
+        unreported_malformed_ = 0;
+      }
       events.push_back(std::move(error));
       break;
     }

@@ -1,6 +1,7 @@
 // The serial source's protocol side in simulated time, against every emulated model: the family
 // is found with the right line settings, the device is initialised, and the motion and buttons
-// that the script plays come out as InputEvents; resets, power cuts and garbage are survived.
+// that the script plays come out as InputEvents; resets, power cuts and garbage are survived;
+// a device silent while moving is reported at rest.
 #include "host/input/serial_session.h"
 
 #include <gtest/gtest.h>
@@ -38,6 +39,7 @@ struct Bench {
   std::vector<LineSetting> lines;  // every line change the session asked for
   std::string sent;                // every byte the session sent
   Micros now = 0;
+  Micros last_byte_at = 0;  // the last step the device sent anything in
 
   Bench(const std::string& model, const std::string& script, bool compressed = false)
       : device(emulator::make_device(model)), session(kPort, compressed) {
@@ -53,7 +55,9 @@ struct Bench {
     for (; now <= end; now += kMillisecond) {
       player->advance(now);
       device->advance(now);
-      session.receive(device->take_output(), at(now), events);
+      const std::string output = device->take_output();
+      if (!output.empty()) last_byte_at = now;
+      session.receive(output, at(now), events);
       session.update(at(now), actions, events);
       for (const PortAction& action : actions) {
         if (action.kind == PortAction::Kind::set_line) lines.push_back(action.line);
@@ -225,6 +229,48 @@ TEST(SerialSession, DeviceSwitchedOffIsReportedGoneWithItsButtonReleasedAndFound
   EXPECT_EQ(motion_states(bench.events), (std::vector<Axes>{{0, 0, 0, 0, 700, 0}, {}}));
 }
 
+// docs/protocols.md §8.5: a device switched off while its cap is pushed is reported at rest three
+// of its data periods after its last byte (the periods the project's init sets: §1.6 `P@r@r`,
+// §2.7 `pAA`, §3.6 `P`), and still counted gone 3 s after it.
+struct SilentWhileMoving {
+  const char* model;
+  Micros period;
+};
+
+void PrintTo(const SilentWhileMoving& silent, std::ostream* out) {
+  *out << silent.model;
+}
+
+class SilentWhileMovingDevice : public testing::TestWithParam<SilentWhileMoving> {};
+
+TEST_P(SilentWhileMovingDevice, IsReportedAtRestAfterThreeDataPeriodsAndGoneAfterThreeSeconds) {
+  Bench bench(GetParam().model,
+              "{\"t\":6.0,\"axes\":[300,0,0,0,0,0]}\n"
+              "{\"t\":7.0,\"event\":\"power-off\"}\n");
+  bench.run_until(7 * kSecond);
+  EXPECT_EQ(motion_states(bench.events), (std::vector<Axes>{{300, 0, 0, 0, 0, 0}}));
+  const Micros last_byte_at = bench.last_byte_at;
+  ASSERT_GT(last_byte_at, 6 * kSecond);
+  bench.run_until(11 * kSecond);
+
+  EXPECT_EQ(motion_states(bench.events), (std::vector<Axes>{{300, 0, 0, 0, 0, 0}, {}}));
+  const auto motion = bench.of_kind(InputEvent::Kind::motion);
+  ASSERT_FALSE(motion.empty());
+  const Micros expected = last_byte_at + 3 * GetParam().period;
+  EXPECT_EQ(motion.back()->time, at(expected)) << "the bench steps every millisecond";
+  const auto disconnected = bench.of_kind(InputEvent::Kind::disconnected);
+  ASSERT_EQ(disconnected.size(), 1u);
+  EXPECT_EQ(disconnected[0]->time, at(last_byte_at + 3 * kSecond));
+}
+
+INSTANTIATE_TEST_SUITE_P(Emulator, SilentWhileMovingDevice,
+                         testing::Values(SilentWhileMoving{"2003", 50 * kMillisecond},
+                                         SilentWhileMoving{"3003", 50 * kMillisecond},
+                                         SilentWhileMoving{"magellan", 40 * kMillisecond},
+                                         SilentWhileMoving{"magellan-turbo", 40 * kMillisecond},
+                                         SilentWhileMoving{"spaceball5000", 40 * kMillisecond},
+                                         SilentWhileMoving{"spaceorb", 33 * kMillisecond}));
+
 TEST(SerialSession, QuietDeviceAtRestIsAskedAndStaysConnected) {
   Bench bench("2003", kStill);
   bench.run_until(20 * kSecond);
@@ -297,6 +343,26 @@ TEST(SerialSession, NothingOnThePortIsReportedOnceAndProbedLessAndLessOften) {
             "no Spaceball, Magellan or SpaceOrb answers on /dev/ttyTEST; still trying");
   // Rounds of 5.5 s with pauses of 1, 2, 4 and 8 s: five in 40 s (seven without the back-off).
   EXPECT_EQ(count(sent, "@RESET"), 5u);
+}
+
+TEST(SerialSession, AFloodOfMalformedPacketsIsReportedOnceASecondWithTheCountNotShown) {
+  Bench bench("4000flx", kStill);
+  bench.run_until(5 * kSecond);
+  ASSERT_TRUE(bench.session.connected());
+  bench.events.clear();
+  std::string flood;
+  for (int i = 0; i < 1000; ++i)
+    flood += "K@^x\r";  // a bad escape each (docs/protocols.md §8.2)
+  bench.session.receive(flood, at(bench.now), bench.events);
+  ASSERT_EQ(bench.events.size(), 1u) << "one report for the burst";
+  EXPECT_EQ(bench.events[0].message,
+            "Spaceball 4000FLX on /dev/ttyTEST: bad escape; packet dropped");
+  bench.events.clear();
+  bench.session.receive("K@^x\r", at(bench.now + kSecond), bench.events);
+  ASSERT_EQ(bench.events.size(), 1u);
+  EXPECT_EQ(bench.events[0].message,
+            "Spaceball 4000FLX on /dev/ttyTEST: bad escape; packet dropped (and 999 more "
+            "malformed packets since the last one shown)");
 }
 
 TEST(SerialSession, MalformedPacketIsOneErrorNamingThePortAndDecodingGoesOn) {
