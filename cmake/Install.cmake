@@ -1,10 +1,14 @@
 # What `cmake --install` puts under the prefix, and the Debian package `cpack -G DEB` makes of
-# it: the two programs, their man pages and bash completion, the udev rule, the sculptor's
-# desktop entry and icon, and the documentation. Test programs install nothing.
+# it: the two programs, their man pages and bash completion, the udev rules, the systemd unit of
+# `ballmouse serve` with its group, the sculptor's desktop entry and icon, and the documentation. Test programs install nothing.
 include(GNUInstallDirs)
 
 set(BALLMOUSE_UDEV_RULES_DIR lib/udev/rules.d
     CACHE STRING "Where the udev rule goes, relative to the prefix (udev reads /usr/lib and /usr/local/lib)")
+set(BALLMOUSE_SYSTEMD_UNIT_DIR lib/systemd/system
+    CACHE STRING "Where the systemd unit goes, relative to the prefix")
+set(BALLMOUSE_SYSUSERS_DIR lib/sysusers.d
+    CACHE STRING "Where the group of /dev/uhid is declared, relative to the prefix")
 set(BALLMOUSE_PACKAGE_MAINTAINER "The ballmouse developers <maintainers@ballmouse.invalid>"
     CACHE STRING "Maintainer field of the Debian package")
 set(BALLMOUSE_HOMEPAGE "" CACHE STRING "Homepage field of the Debian package (left out when empty)")
@@ -80,7 +84,12 @@ foreach(program IN LISTS programs)
           DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions)
 endforeach()
 install(FILES ${PROJECT_SOURCE_DIR}/host/udev/70-ballmouse.rules
+              ${PROJECT_SOURCE_DIR}/host/udev/71-ballmouse-serve.rules
         DESTINATION ${BALLMOUSE_UDEV_RULES_DIR})
+configure_file(${packaging}/ballmouse-serve@.service.in ${doc_build}/ballmouse-serve@.service @ONLY)
+install(FILES ${doc_build}/ballmouse-serve@.service DESTINATION ${BALLMOUSE_SYSTEMD_UNIT_DIR})
+install(FILES ${packaging}/ballmouse-sysusers.conf DESTINATION ${BALLMOUSE_SYSUSERS_DIR}
+        RENAME ballmouse.conf)
 
 # The documentation: README, every page under docs/ and its images, whichever exist.
 install(FILES ${PROJECT_SOURCE_DIR}/README.md ${doc_build}/copyright ${doc_build}/changelog.gz

@@ -23,6 +23,8 @@ ballmouse_add_gtests(emulator LIBS ballmouse_emulator ballmouse_protocol)
 add_subdirectory(firmware)
 if(TARGET ballmouse_input)
   add_subdirectory(input)
+  ballmouse_add_gtests(serve LIBS ballmouse_serve)
+  add_subdirectory(serve)
 endif()
 
 add_subdirectory(system)

@@ -8,9 +8,9 @@
 
 #include "firmware/app/defaults_chord.h"
 #include "firmware/app/device_link.h"
-#include "firmware/app/report_pacer.h"
 #include "firmware/app/status_pattern.h"
 #include "protocol/bridge_settings.h"
+#include "protocol/report_pacer.h"
 
 namespace ballmouse {
 

@@ -13,7 +13,7 @@
 #include "host/app/first_run.h"
 #include "host/app/render/framebuffer_image.h"
 #include "host/app/restore_offer.h"
-#include "host/app/state_directory.h"
+#include "host/common/user_directories.h"
 #include "host/sculpt/save_mesh.h"
 
 namespace ballmouse::app {

@@ -42,7 +42,13 @@ class SerialSession {
   // reports the device disconnected.
   void port_lost(const std::string& reason, Clock::time_point now, std::vector<InputEvent>& events);
 
+  // The host's LED (docs/bridge.md §4.4): Magellan LEDs or a Spaceball beep, as on the bridge.
+  void set_host_led(bool on) { link_.set_host_led(on); }
+
   bool connected() const { return connected_; }
+  // What the decoders know, for the bridge's mapping (protocol/bridge_mapping.h).
+  Family family() const { return link_.family(); }
+  Model model() const { return link_.model(); }
   // "Spaceball 4000FLX on /dev/ttyS0"; empty until a family is found.
   const std::string& device() const { return device_; }
   // The longest the caller may wait before the next update().

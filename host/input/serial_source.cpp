@@ -7,98 +7,9 @@
 #include <cerrno>
 #include <system_error>
 
-#include "host/input/serial_port.h"
-#include "host/input/serial_session.h"
+#include "host/input/serial_worker.h"
 
 namespace ballmouse::input {
-
-namespace {
-
-constexpr std::chrono::milliseconds kReopenInterval{1000};
-
-int milliseconds_until(Clock::time_point deadline) {
-  const auto left =
-      std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()).count();
-  return left < 0 ? 0 : static_cast<int>(left);
-}
-
-// Everything the port's thread owns.
-class PortWorker {
- public:
-  PortWorker(const std::string& port, const SerialOptions& options)
-      : name_(port), session_(port, options.compressed) {}
-
-  // One round: open the port if due, let the session act, and return how long to sleep.
-  int step(std::vector<InputEvent>& events) {
-    const Clock::time_point now = Clock::now();
-    if (!port_.is_open() && now >= next_open_) open(now, events);
-    if (!port_.is_open()) return milliseconds_until(next_open_);
-
-    session_.update(now, actions_, events);
-    for (const PortAction& action : actions_) {
-      const bool done = action.kind == PortAction::Kind::set_line ? port_.set_line(action.line)
-                                                                  : port_.write(action.bytes);
-      if (!done) {
-        lose(port_.last_error(), events);
-        break;
-      }
-    }
-    actions_.clear();
-    return port_.is_open() ? static_cast<int>(session_.tick().count())
-                           : milliseconds_until(next_open_);
-  }
-
-  // The port's descriptor polled readable, or hung up.
-  void service(short revents, std::vector<InputEvent>& events) {
-    received_.clear();
-    const bool read = port_.read_available(received_);
-    session_.receive(received_, Clock::now(), events);
-    if (!read) {
-      lose(port_.last_error(), events);
-    } else if (revents & (POLLHUP | POLLERR | POLLNVAL)) {
-      lose("the port hung up (device unplugged?)", events);
-    }
-  }
-
-  int descriptor() const { return port_.descriptor(); }
-  const std::string& device() const { return session_.device(); }
-
- private:
-  void open(Clock::time_point now, std::vector<InputEvent>& events) {
-    if (port_.open(name_)) {
-      open_error_.clear();
-      session_.start(now);
-      return;
-    }
-    next_open_ = now + kReopenInterval;
-    // A port that stays absent is reported once, not every second.
-    if (port_.last_error() == open_error_) return;
-    open_error_ = port_.last_error();
-    InputEvent error;
-    error.kind = InputEvent::Kind::error;
-    error.time = now;
-    error.message = "cannot open " + name_ + ": " + open_error_ + "; trying again every second";
-    events.push_back(std::move(error));
-  }
-
-  void lose(const std::string& reason, std::vector<InputEvent>& events) {
-    const Clock::time_point now = Clock::now();
-    session_.port_lost(reason, now, events);
-    port_.close();
-    open_error_.clear();
-    next_open_ = now + kReopenInterval;
-  }
-
-  const std::string name_;
-  SerialPort port_;
-  SerialSession session_;
-  std::vector<PortAction> actions_;
-  std::string received_;
-  std::string open_error_;
-  Clock::time_point next_open_{};
-};
-
-}  // namespace
 
 SerialSource::SerialSource(std::string port, SerialOptions options)
     : port_(std::move(port)), options_(options) {
@@ -120,7 +31,7 @@ std::string SerialSource::describe() const {
 }
 
 void SerialSource::run() {
-  PortWorker worker(port_, options_);
+  SerialWorker worker(port_, options_.compressed);
   std::vector<InputEvent> events;
   for (;;) {
     const int sleep_ms = worker.step(events);

@@ -19,5 +19,5 @@ add_executable(ballmouse ${BALLMOUSE_TOOL_SOURCES})
 target_link_libraries(ballmouse PRIVATE ballmouse_emulator ballmouse_protocol ballmouse_common
                       ballmouse_cli nlohmann_json::nlohmann_json CLI11::CLI11)
 if(TARGET ballmouse_input)
-  target_link_libraries(ballmouse PRIVATE ballmouse_input PkgConfig::HIDAPI)
+  target_link_libraries(ballmouse PRIVATE ballmouse_serve ballmouse_input PkgConfig::HIDAPI)
 endif()

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   ballmouse::add_bridge_command(app, exit_code);
   ballmouse::add_monitor_command(app, exit_code);
   ballmouse::add_record_command(app, exit_code);
+  ballmouse::add_serve_command(app, exit_code);
   try {
     if (const std::optional<int> stop = ballmouse::parse_command_line(app, argc, argv)) {
       return *stop;

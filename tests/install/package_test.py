@@ -84,8 +84,10 @@ def main():
     fake = work / "fake-bin"
     fake.mkdir()
     calls = work / "udevadm-calls"
-    (fake / "udevadm").write_text(f'#!/bin/sh\necho "$*" >> "{calls}"\nexit 1\n')
-    os.chmod(fake / "udevadm", 0o755)
+    # A stand-in for systemd-sysusers too, so the test never adds a group to this machine.
+    for tool in ["udevadm", "systemd-sysusers"]:
+        (fake / tool).write_text(f'#!/bin/sh\necho "{tool} $*" >> "{calls}"\nexit 1\n')
+        os.chmod(fake / tool, 0o755)
     for script, argument in [("postinst", "configure"), ("postrm", "remove")]:
         path = control / script
         check(path.exists() and (path.stat().st_mode & 0o777) == 0o755,
@@ -95,6 +97,9 @@ def main():
         check(with_udevadm.returncode == 0, f"{script} with a failing udevadm: {described(with_udevadm)}")
         check(calls.exists() and "control --reload-rules" in calls.read_text(),
               f"{script} did not reload the udev rules")
+        if script == "postinst":
+            check(calls.exists() and "systemd-sysusers ballmouse.conf" in calls.read_text(),
+                  "postinst did not create the group of /dev/uhid")
         bare = fake.parent / "bare-bin"
         bare.mkdir(exist_ok=True)
         for tool in ["sh", "true"]:

@@ -132,11 +132,12 @@ def download_package(package, cache):
                   f"{download.stderr.strip() or download.stdout.strip()}")
 
 
-def fetch_kernel(cache):
-    """vmlinuz and the modules of MODULES for the current Debian ABI, unpacked once into the
-    cache (never installed) and reused from there."""
+def fetch_kernel(cache, modules=MODULES, flavour=""):
+    """vmlinuz and the modules of `modules` for the current Debian ABI, unpacked once into the
+    cache (never installed) as ABI + flavour (one folder per guest's module set), reused from
+    there."""
     abi = kernel_abi()
-    unpacked = cache / abi
+    unpacked = cache / (abi + flavour)
     if (unpacked / "vmlinuz").exists():
         print(f"kernel {abi}: cached in {unpacked}")
         return abi, unpacked
@@ -144,7 +145,7 @@ def fetch_kernel(cache):
     started = time.monotonic()
     deb = download_package(f"linux-image-{abi}", cache)
     partial = pathlib.Path(tempfile.mkdtemp(prefix=f"{abi}.partial.", dir=cache))
-    members = ["./boot/vmlinuz-" + abi] + [f"./lib/modules/{abi}/kernel/{m}" for m in MODULES]
+    members = ["./boot/vmlinuz-" + abi] + [f"./lib/modules/{abi}/kernel/{m}" for m in modules]
     tar = subprocess.Popen(["tar", "-x", "-C", str(partial)] + members, stdin=subprocess.PIPE)
     extract = subprocess.run(["dpkg-deb", "--fsys-tarfile", str(deb)], stdout=tar.stdin)
     tar.stdin.close()
@@ -205,6 +206,10 @@ def build_initramfs(args, kernel, abi, work):
     shutil.copy2(args.init, rootfs / "init")
     (rootfs / "init").chmod(0o755)
 
+    return pack_initramfs(rootfs, busybox, work)
+
+
+def pack_initramfs(rootfs, busybox, work):
     files = subprocess.run(["find", "."], cwd=rootfs, capture_output=True, check=True).stdout
     archive = subprocess.run([busybox, "cpio", "-o", "-H", "newc"], cwd=rootfs, input=files,
                              capture_output=True, check=True).stdout

@@ -1,8 +1,8 @@
-#include "host/app/state_directory.h"
+#include "host/common/user_directories.h"
 
 #include <cstdlib>
 
-namespace ballmouse::app {
+namespace ballmouse {
 namespace {
 
 // $variable/ballmouse, or ~/fallback/ballmouse.
@@ -27,4 +27,4 @@ std::optional<std::filesystem::path> user_config_directory() {
   return xdg_directory("XDG_CONFIG_HOME", ".config");
 }
 
-}  // namespace ballmouse::app
+}  // namespace ballmouse

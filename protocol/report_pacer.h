@@ -13,14 +13,16 @@
 // - report 3 when the buttons change.
 // Reports are built when they go into the bank, from the latest state, so nothing older than the
 // last decoded packet is ever sent.
+//
+// Freestanding C++14: shared by the bridge firmware and the host (`ballmouse serve`).
 #pragma once
 
 #include <stdint.h>
 
-#include "protocol/bridge_settings.h"
-#include "protocol/event.h"
-#include "protocol/hid_reports.h"
-#include "protocol/personality_profile.h"
+#include "bridge_settings.h"
+#include "event.h"
+#include "hid_reports.h"
+#include "personality_profile.h"
 
 namespace ballmouse {
 
@@ -45,6 +47,9 @@ class ReportPacer {
   // The report to put into the bank now (report ID first) and its length, or 0 when none is due.
   uint8_t take_report(const BridgeSettings& settings, const PersonalityProfile& profile,
                       bool repeat_allowed, uint32_t now_ms, uint8_t report[kMaxInputReportLength]);
+  // While reports repeat, the time of the next repeat, into *at_ms; false when none will come
+  // without a new event (a host that never has to wait for a free bank sleeps until then).
+  bool next_repeat(const BridgeSettings& settings, uint32_t* at_ms) const;
   // Report 1, 2 or 3 with the current values (GET_REPORT); 0 for another ID.
   uint8_t current_report(uint8_t report_id, const PersonalityProfile& profile,
                          uint8_t report[kMaxInputReportLength]) const;

@@ -1,6 +1,6 @@
-#include "firmware/app/report_pacer.h"
+#include "report_pacer.h"
 
-#include "protocol/bridge_mapping.h"
+#include "bridge_mapping.h"
 
 namespace ballmouse {
 namespace {
@@ -92,6 +92,12 @@ bool ReportPacer::repeat_due(const BridgeSettings& settings, bool repeat_allowed
 bool ReportPacer::report_due(const BridgeSettings& settings, bool repeat_allowed,
                              uint32_t now_ms) const {
   return due_count_ > 0 || repeat_due(settings, repeat_allowed, now_ms);
+}
+
+bool ReportPacer::next_repeat(const BridgeSettings& settings, uint32_t* at_ms) const {
+  if (!repeating()) return false;
+  *at_ms = last_motion_report_ms_ + settings.report_period_ms;
+  return true;
 }
 
 uint8_t ReportPacer::take_report(const BridgeSettings& settings, const PersonalityProfile& profile,

@@ -1,0 +1,130 @@
+#!/bin/sh
+# /init of the uhid test guest (docs/testing.md §6.11): loads uhid and the HID modules, runs
+# `ballmouse serve` on ttyS1, the 16550 UART whose other end is the host's emulated ball, and
+# runs each check's programs. Like init.sh it judges nothing: output goes to the console
+# between "@@begin NAME" and "@@end NAME". "@@play NAME" asks the host to start the ball's
+# script NAME (a fresh `ballmouse emulate`), "@@unplug" to close the serial line's chardev.
+export PATH=/bin:/usr/bin:/usr/sbin HOME=/
+mount -t proc proc /proc
+mount -t sysfs sysfs /sys
+mount -t devtmpfs devtmpfs /dev
+
+note() { echo "@@note $*"; }
+begin() { echo "@@begin $1"; }
+end() { echo "@@end $1"; }
+
+# Waits up to $2 seconds for path $1 to exist.
+wait_for() {
+  i=0
+  while [ $i -lt $(($2 * 10)) ]; do
+    [ -e "$1" ] && return 0
+    usleep 100000
+    i=$((i + 1))
+  done
+  return 1
+}
+
+# Waits up to $2 seconds for file $1 to contain the text $3 (on at least $4 lines, default 1).
+wait_for_text() {
+  i=0
+  while [ $i -lt $(($2 * 10)) ]; do
+    [ "$(grep -c "$3" "$1" 2>/dev/null)" -ge "${4:-1}" ] && return 0
+    usleep 100000
+    i=$((i + 1))
+  done
+  return 1
+}
+
+# Asks the host to play script $1 on a fresh ball, and waits until serve has initialised it.
+found=0
+play() {
+  echo "@@play $1"
+  found_again "$1"
+}
+found_again() {
+  found=$((found + 1))
+  wait_for_text /tmp/serve.txt 20 "initialised" $found || note "serve did not find the ball ($1)"
+}
+
+while read -r module; do
+  insmod "/modules/$module" || note "insmod $module failed"
+done < /modules/order
+mkdir -p /run /tmp
+ln -s ../run /var/run
+
+# 1. serve creates the device; hid-generic binds it.
+ballmouse serve --serial /dev/ttyS1 --config /tmp/serve.conf 2> /tmp/serve.txt &
+serve=$!
+if wait_for /dev/hidraw0 10; then note "hidraw0 present"; else note "no hidraw0"; fi
+begin identity
+grep -E '^HID_(ID|NAME|UNIQ|PHYS)=' /sys/class/hidraw/hidraw0/device/uevent
+end identity
+
+# 2. evdev and our HID reader, at once, on the same script (6 s of init, then 2.2 s).
+begin evdev
+evdev_dump "SpaceMouse" 14 > /tmp/evdev.txt &
+dump=$!
+ballmouse monitor --hid /dev/hidraw0 --json --duration 14 > /tmp/monitor.txt 2>&1 &
+monitor=$!
+wait_for_text /tmp/evdev.txt 5 ready
+wait_for_text /tmp/monitor.txt 5 '"type":"connected"'
+play evdev
+wait $dump $monitor
+cat /tmp/evdev.txt
+end evdev
+begin monitor
+cat /tmp/monitor.txt
+end monitor
+
+# 3. spacenavd with no configuration, and a libspnav client.
+begin spacenavd
+(cd / && exec spacenavd -d -v -l /tmp/spacenavd.log) &
+daemon=$!
+wait_for /run/spnav.sock 10 || note "spacenavd did not open its socket"
+spnav_client 12 > /tmp/spnav.txt 2>&1 &
+client=$!
+sleep 1
+play spacenavd
+wait $client
+kill $daemon
+wait $daemon
+cat /tmp/spnav.txt
+sed 's/^/log /' /tmp/spacenavd.log
+end spacenavd
+
+# 4. A setting through feature report 0x42, and what it does to the reports.
+begin settings
+ballmouse bridge set sensitivity 0.5 2>&1 && echo "set done"
+ballmouse bridge get 2>&1 | sed 's/^/get /'
+ballmouse monitor --hid /dev/hidraw0 --json --duration 12 > /tmp/settings.txt 2>&1 &
+wait_for_text /tmp/settings.txt 5 '"type":"connected"'
+play settings
+wait $!
+cat /tmp/settings.txt
+sed 's/^/file /' /tmp/serve.conf
+end settings
+
+# 5. The serial line's chardev closed for 4 s and restored while the ball plays on: serve
+# counts it gone, then finds it again by itself; the script's motion comes after that.
+begin reattach
+ballmouse monitor --hid /dev/hidraw0 --json --duration 24 > /tmp/reattach.txt 2>&1 &
+wait_for_text /tmp/reattach.txt 5 '"type":"connected"'
+play reattach
+echo "@@unplug"
+found_again reattach
+wait $!
+cat /tmp/reattach.txt
+kill -0 $serve && echo "serve still running"
+end reattach
+
+begin serve
+kill $serve
+wait $serve
+echo "serve exit $?"
+cat /tmp/serve.txt
+end serve
+begin dmesg
+dmesg -r
+end dmesg
+echo "@@done"
+poweroff -f
