@@ -43,3 +43,16 @@ add_test(NAME linux-usb.qemu_guest
                  --init ${CMAKE_CURRENT_SOURCE_DIR}/guest/init.sh
                  --workdir ${CMAKE_CURRENT_BINARY_DIR}/work)
 set_tests_properties(linux-usb.qemu_guest PROPERTIES LABELS linux-usb TIMEOUT 120)
+
+# `ballmouse serve` through uhid in the same kernel: ttyS1 of the guest is fed by `ballmouse
+# emulate` here (docs/testing.md §6.11). About 70 s here with the kernel cached.
+add_test(NAME uhid.qemu_guest
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/uhid_test.py
+                 --ballmouse $<TARGET_FILE:ballmouse>
+                 --evdev-dump $<TARGET_FILE:linux_usb_evdev_dump>
+                 --spnav-client $<TARGET_FILE:spnav_client>
+                 --init ${CMAKE_CURRENT_SOURCE_DIR}/guest/uhid_init.sh
+                 --workdir ${CMAKE_CURRENT_BINARY_DIR}/uhid-work)
+set_tests_properties(uhid.qemu_guest PROPERTIES LABELS uhid TIMEOUT 100)
+# One guest at a time: both are CPU-bound in QEMU's TCG, and their timings are reported.
+set_tests_properties(linux-usb.qemu_guest uhid.qemu_guest PROPERTIES RESOURCE_LOCK qemu_guest)

@@ -53,12 +53,12 @@ def script(motion_at, length):
 
 # The scripts the guest plays: (motion from, ball stays for), in seconds from the ball's start.
 SCRIPTS = {
-    "evdev": (6.0, 10),
-    "spacenavd": (6.0, 10),
-    "settings": (6.0, 10),
-    # Unplugged about 1 s after serve has initialised the ball, for UNPLUGGED_S; found again and
-    # initialised once more before the motion.
-    "reattach": (20.0, 24),
+    "evdev": (3.5, 7),
+    "spacenavd": (3.5, 7),
+    "settings": (3.5, 7),
+    # Unplugged once serve has initialised the ball, for UNPLUGGED_S; found again (after the
+    # presence rule's 3 s and the probe's back-off) and initialised once more before the motion.
+    "reattach": (16.0, 19),
 }
 
 
@@ -192,7 +192,7 @@ def run_guest(args, work, kernel, initramfs):
         "-nographic", "-no-reboot", "-kernel", str(kernel / "vmlinuz"), "-initrd", str(initramfs),
         "-append", "console=ttyS0 quiet panic=-1", "-nic", "none",
         "-chardev", f"socket,id=ball,path={chardev},server=on,wait=off",
-        "-serial", "chardev:ball"]
+        "-serial", "mon:stdio", "-serial", "chardev:ball"]
     line = SerialLine(args, work, chardev)
     boot = time.monotonic()
     qemu = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
@@ -205,6 +205,8 @@ def run_guest(args, work, kernel, initramfs):
         for text in qemu.stdout:
             console.append(text)
             request = re.sub(r"\x1b\[[0-9;?]*[A-Za-z]|\r", "", text).strip()
+            if request.startswith("@@"):
+                print(f"{time.monotonic() - boot:5.1f} s: {request}")
             if request.startswith("@@play "):
                 line.play(request.split(" ", 1)[1])
             elif request == "@@unplug":
@@ -269,9 +271,9 @@ def check_guest(args, work, console, status):
     if (lines := section("spacenavd")) is not None:
         guest.check_spacenavd(results, lines, decoded("spacenavd"))
     if (lines := section("settings")) is not None:
-        results.check("bridge set: accepted, read back, and kept in serve's settings file",
+        results.check("bridge set: accepted, read back, kept in serve's settings file; reset",
                       "set done" in lines and f"get sensitivity {SENSITIVITY}" in lines and
-                      f"file sensitivity {SENSITIVITY}" in lines,
+                      f"file sensitivity {SENSITIVITY}" in lines and "reset done" in lines,
                       "; ".join(l for l in lines if not l.startswith("{")))
         events = decoded("settings")
         got = guest.json_lines(lines)

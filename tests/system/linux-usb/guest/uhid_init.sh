@@ -43,7 +43,11 @@ play() {
 }
 found_again() {
   found=$((found + 1))
-  wait_for_text /tmp/serve.txt 20 "initialised" $found || note "serve did not find the ball ($1)"
+  if wait_for_text /tmp/serve.txt 20 "initialised" $found; then
+    note "found $1"
+  else
+    note "serve did not find the ball ($1)"
+  fi
 }
 
 while read -r module; do
@@ -60,11 +64,11 @@ begin identity
 grep -E '^HID_(ID|NAME|UNIQ|PHYS)=' /sys/class/hidraw/hidraw0/device/uevent
 end identity
 
-# 2. evdev and our HID reader, at once, on the same script (6 s of init, then 2.2 s).
+# 2. evdev and our HID reader, at once, on the same script (motion from 3.5 s, for 2.4 s).
 begin evdev
-evdev_dump "SpaceMouse" 14 > /tmp/evdev.txt &
+evdev_dump "SpaceMouse" 10 > /tmp/evdev.txt &
 dump=$!
-ballmouse monitor --hid /dev/hidraw0 --json --duration 14 > /tmp/monitor.txt 2>&1 &
+ballmouse monitor --hid /dev/hidraw0 --json --duration 10 > /tmp/monitor.txt 2>&1 &
 monitor=$!
 wait_for_text /tmp/evdev.txt 5 ready
 wait_for_text /tmp/monitor.txt 5 '"type":"connected"'
@@ -81,7 +85,7 @@ begin spacenavd
 (cd / && exec spacenavd -d -v -l /tmp/spacenavd.log) &
 daemon=$!
 wait_for /run/spnav.sock 10 || note "spacenavd did not open its socket"
-spnav_client 12 > /tmp/spnav.txt 2>&1 &
+spnav_client 9 > /tmp/spnav.txt 2>&1 &
 client=$!
 sleep 1
 play spacenavd
@@ -96,18 +100,19 @@ end spacenavd
 begin settings
 ballmouse bridge set sensitivity 0.5 2>&1 && echo "set done"
 ballmouse bridge get 2>&1 | sed 's/^/get /'
-ballmouse monitor --hid /dev/hidraw0 --json --duration 12 > /tmp/settings.txt 2>&1 &
+ballmouse monitor --hid /dev/hidraw0 --json --duration 9 > /tmp/settings.txt 2>&1 &
 wait_for_text /tmp/settings.txt 5 '"type":"connected"'
 play settings
 wait $!
 cat /tmp/settings.txt
 sed 's/^/file /' /tmp/serve.conf
+ballmouse bridge reset 2>&1 && echo "reset done"
 end settings
 
 # 5. The serial line's chardev closed for 4 s and restored while the ball plays on: serve
 # counts it gone, then finds it again by itself; the script's motion comes after that.
 begin reattach
-ballmouse monitor --hid /dev/hidraw0 --json --duration 24 > /tmp/reattach.txt 2>&1 &
+ballmouse monitor --hid /dev/hidraw0 --json --duration 21 > /tmp/reattach.txt 2>&1 &
 wait_for_text /tmp/reattach.txt 5 '"type":"connected"'
 play reattach
 echo "@@unplug"
