@@ -203,13 +203,16 @@ def build_initramfs(args, kernel, abi, work):
         shutil.copy2(modules / module, rootfs / "modules" / pathlib.Path(module).name)
     (rootfs / "modules" / "order").write_text(
         "".join(pathlib.Path(m).name + "\n" for m in MODULES))
-    shutil.copy2(args.init, rootfs / "init")
+    return pack_initramfs(rootfs, busybox, args.init, work)
+
+
+def pack_initramfs(rootfs, busybox, init, work):
+    """The rootfs with `init` as /init and the helpers it sources (guest/functions.sh), as
+    a gzipped newc cpio archive."""
+    shutil.copy2(init, rootfs / "init")
     (rootfs / "init").chmod(0o755)
-
-    return pack_initramfs(rootfs, busybox, work)
-
-
-def pack_initramfs(rootfs, busybox, work):
+    shutil.copy2(pathlib.Path(__file__).resolve().parent / "guest" / "functions.sh",
+                 rootfs / "functions.sh")
     files = subprocess.run(["find", "."], cwd=rootfs, capture_output=True, check=True).stdout
     archive = subprocess.run([busybox, "cpio", "-o", "-H", "newc"], cwd=rootfs, input=files,
                              capture_output=True, check=True).stdout
@@ -538,34 +541,43 @@ def check_guest(args, work, console, qemu_status, server_status):
     return results
 
 
-def main():
-    parser = argparse.ArgumentParser(description=__doc__)
-    for option in ["--server", "--attach", "--evdev-dump", "--ballmouse", "--spnav-client",
-                   "--init", "--workdir"]:
+def guest_test(description, options, modules, flavour, build, boot, check):
+    """What every guest test does around its own steps: its options (each required) and the
+    kernel cache's, QEMU and the kernel with `modules` (fetch_kernel), the initramfs that `build`
+    makes, the guest that `boot` runs and what `check` makes of it. Returns the exit status."""
+    parser = argparse.ArgumentParser(description=description)
+    for option in options:
         parser.add_argument(option, required=True)
     parser.add_argument("--cache", default=os.path.join(
         os.environ.get("XDG_CACHE_HOME") or os.path.expanduser("~/.cache"), "ballmouse",
         "linux-usb"))
     args = parser.parse_args()
     started = time.monotonic()
-    if shutil.which("qemu-system-x86_64") is None:
-        raise Failure("qemu-system-x86_64 is not installed (qemu-system-x86, scripts/setup.sh)")
-    work = pathlib.Path(args.workdir).resolve()
-    shutil.rmtree(work, ignore_errors=True)
-    work.mkdir(parents=True)
+    try:
+        if shutil.which("qemu-system-x86_64") is None:
+            raise Failure("qemu-system-x86_64 is not installed (qemu-system-x86, "
+                          "scripts/setup.sh)")
+        work = pathlib.Path(args.workdir).resolve()
+        shutil.rmtree(work, ignore_errors=True)
+        work.mkdir(parents=True)
 
-    abi, kernel = fetch_kernel(pathlib.Path(args.cache))
-    initramfs = build_initramfs(args, kernel, abi, work)
-    print(f"prepared in {time.monotonic() - started:.1f} s")
-    results = check_guest(args, work, *run_guest(args, work, kernel, initramfs))
+        abi, kernel = fetch_kernel(pathlib.Path(args.cache), modules, flavour)
+        initramfs = build(args, kernel, abi, work)
+        print(f"prepared in {time.monotonic() - started:.1f} s")
+        results = check(args, work, *boot(args, work, kernel, initramfs))
+    except Failure as failure:
+        print(f"FAIL: {failure}")
+        return 1
     print(f"{results.passed} passed, {results.failed} failed, "
           f"in {time.monotonic() - started:.1f} s")
     return 0 if results.failed == 0 and results.passed > 0 else 1
 
 
+def main():
+    return guest_test(__doc__, ["--server", "--attach", "--evdev-dump", "--ballmouse",
+                                "--spnav-client", "--init", "--workdir"],
+                      MODULES, "", build_initramfs, run_guest, check_guest)
+
+
 if __name__ == "__main__":
-    try:
-        sys.exit(main())
-    except Failure as failure:
-        print(f"FAIL: {failure}")
-        sys.exit(1)
+    sys.exit(main())

@@ -6,12 +6,12 @@ this test imports) boots in QEMU with uhid; its second 16550 UART, ttyS1, is a s
 whose other end is here: a relay to the pty of a fresh `ballmouse emulate` (Spaceball 4000 FLX)
 for each script the guest asks for. In the guest `ballmouse serve` runs on ttyS1 and
 guest/uhid_init.sh runs the checks: hid-generic binds, evdev and `ballmouse monitor --hid` read
-the scripted motion and buttons, spacenavd delivers them to a libspnav client, `ballmouse
-bridge set sensitivity 0.5` halves what follows, and the chardev closed for 4 s and restored
-finds the ball again with serve still running. Every expectation comes from `ballmouse decode` of
-the bytes the emulated ball sent, through the bridge's documented mapping.
+the scripted motion and buttons, `ballmouse bridge set sensitivity 0.5` halves what follows,
+and the chardev closed for 4 s and restored finds the ball again with serve still running, its
+motion then read by our HID reader and by spacenavd's libspnav client at once. Every
+expectation comes from `ballmouse decode` of the bytes the emulated ball sent, through the
+bridge's documented mapping.
 """
-import argparse
 import json
 import os
 import pathlib
@@ -54,7 +54,6 @@ def script(motion_at, length):
 # The scripts the guest plays: (motion from, ball stays for), in seconds from the ball's start.
 SCRIPTS = {
     "evdev": (3.5, 7),
-    "spacenavd": (3.5, 7),
     "settings": (3.5, 7),
     # Unplugged once serve has initialised the ball, for UNPLUGGED_S; found again (after the
     # presence rule's 3 s and the probe's back-off) and initialised once more before the motion.
@@ -180,9 +179,7 @@ def build_initramfs(args, kernel, abi, work):
         shutil.copy2(modules / module, rootfs / "modules" / pathlib.Path(module).name)
     (rootfs / "modules" / "order").write_text(
         "".join(pathlib.Path(m).name + "\n" for m in MODULES))
-    shutil.copy2(args.init, rootfs / "init")
-    (rootfs / "init").chmod(0o755)
-    return guest.pack_initramfs(rootfs, busybox, work)
+    return guest.pack_initramfs(rootfs, busybox, args.init, work)
 
 
 def run_guest(args, work, kernel, initramfs):
@@ -269,7 +266,7 @@ def check_guest(args, work, console, status):
     if (lines := section("monitor")) is not None:
         guest.check_monitor(results, "monitor --hid", lines, decoded("evdev"))
     if (lines := section("spacenavd")) is not None:
-        guest.check_spacenavd(results, lines, decoded("spacenavd"))
+        guest.check_spacenavd(results, lines, decoded("reattach"))
     if (lines := section("settings")) is not None:
         results.check("bridge set: accepted, read back, kept in serve's settings file; reset",
                       "set done" in lines and f"get sensitivity {SENSITIVITY}" in lines and
@@ -286,7 +283,7 @@ def check_guest(args, work, console, status):
         gone = [i for i, l in enumerate(serve_log) if "disconnected" in l]
         results.check("chardev closed and restored: serve counts the ball gone and finds it "
                       "again, still running",
-                      len(found) >= 5 and any(found[-2] < i < found[-1] for i in gone) and
+                      len(found) >= 4 and any(found[-2] < i < found[-1] for i in gone) and
                       "serve still running" in lines, "; ".join(serve_log[-6:]))
         guest.check_monitor(results, "after the chardev came back", lines, decoded("reattach"))
     results.check("serve stops cleanly on SIGTERM", "serve exit 0" in serve_log,
@@ -295,32 +292,10 @@ def check_guest(args, work, console, status):
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__)
-    for option in ["--ballmouse", "--evdev-dump", "--spnav-client", "--init", "--workdir"]:
-        parser.add_argument(option, required=True)
-    parser.add_argument("--cache", default=os.path.join(
-        os.environ.get("XDG_CACHE_HOME") or os.path.expanduser("~/.cache"), "ballmouse",
-        "linux-usb"))
-    args = parser.parse_args()
-    started = time.monotonic()
-    if shutil.which("qemu-system-x86_64") is None:
-        raise guest.Failure("qemu-system-x86_64 is not installed (qemu-system-x86, "
-                            "scripts/setup.sh)")
-    work = pathlib.Path(args.workdir).resolve()
-    shutil.rmtree(work, ignore_errors=True)
-    work.mkdir(parents=True)
-    abi, kernel = guest.fetch_kernel(pathlib.Path(args.cache), MODULES, "-uhid")
-    initramfs = build_initramfs(args, kernel, abi, work)
-    print(f"prepared in {time.monotonic() - started:.1f} s")
-    results = check_guest(args, work, *run_guest(args, work, kernel, initramfs))
-    print(f"{results.passed} passed, {results.failed} failed, "
-          f"in {time.monotonic() - started:.1f} s")
-    return 0 if results.failed == 0 and results.passed > 0 else 1
+    return guest.guest_test(__doc__, ["--ballmouse", "--evdev-dump", "--spnav-client", "--init",
+                                      "--workdir"],
+                            MODULES, "-uhid", build_initramfs, run_guest, check_guest)
 
 
 if __name__ == "__main__":
-    try:
-        sys.exit(main())
-    except guest.Failure as failure:
-        print(f"FAIL: {failure}")
-        sys.exit(1)
+    sys.exit(main())

@@ -9,31 +9,7 @@ mount -t proc proc /proc
 mount -t sysfs sysfs /sys
 mount -t devtmpfs devtmpfs /dev
 
-note() { echo "@@note $*"; }
-begin() { echo "@@begin $1"; }
-end() { echo "@@end $1"; }
-
-# Waits up to $2 seconds for path $1 to exist.
-wait_for() {
-  i=0
-  while [ $i -lt $(($2 * 10)) ]; do
-    [ -e "$1" ] && return 0
-    usleep 100000
-    i=$((i + 1))
-  done
-  return 1
-}
-
-# Waits up to $2 seconds for file $1 to contain the text $3 (on at least $4 lines, default 1).
-wait_for_text() {
-  i=0
-  while [ $i -lt $(($2 * 10)) ]; do
-    [ "$(grep -c "$3" "$1" 2>/dev/null)" -ge "${4:-1}" ] && return 0
-    usleep 100000
-    i=$((i + 1))
-  done
-  return 1
-}
+. /functions.sh
 
 # Asks the host to play script $1 on a fresh ball, and waits until serve has initialised it.
 found=0
@@ -80,23 +56,7 @@ begin monitor
 cat /tmp/monitor.txt
 end monitor
 
-# 3. spacenavd with no configuration, and a libspnav client.
-begin spacenavd
-(cd / && exec spacenavd -d -v -l /tmp/spacenavd.log) &
-daemon=$!
-wait_for /run/spnav.sock 10 || note "spacenavd did not open its socket"
-spnav_client 9 > /tmp/spnav.txt 2>&1 &
-client=$!
-sleep 1
-play spacenavd
-wait $client
-kill $daemon
-wait $daemon
-cat /tmp/spnav.txt
-sed 's/^/log /' /tmp/spacenavd.log
-end spacenavd
-
-# 4. A setting through feature report 0x42, and what it does to the reports.
+# 3. A setting through feature report 0x42, and what it does to the reports.
 begin settings
 ballmouse bridge set sensitivity 0.5 2>&1 && echo "set done"
 ballmouse bridge get 2>&1 | sed 's/^/get /'
@@ -109,18 +69,32 @@ sed 's/^/file /' /tmp/serve.conf
 ballmouse bridge reset 2>&1 && echo "reset done"
 end settings
 
-# 5. The serial line's chardev closed for 4 s and restored while the ball plays on: serve
-# counts it gone, then finds it again by itself; the script's motion comes after that.
+# 4. The serial line's chardev closed for 4 s and restored while the ball plays on: serve
+# counts it gone, then finds it again by itself; the script's motion comes after that. Our HID
+# reader (through hidraw) and spacenavd with no configuration (through evdev, which it grabs)
+# with a libspnav client read it at once.
 begin reattach
+(cd / && exec spacenavd -d -v -l /tmp/spacenavd.log) &
+daemon=$!
+wait_for /run/spnav.sock 10 || note "spacenavd did not open its socket"
+spnav_client 21 > /tmp/spnav.txt 2>&1 &
+client=$!
 ballmouse monitor --hid /dev/hidraw0 --json --duration 21 > /tmp/reattach.txt 2>&1 &
+monitor=$!
 wait_for_text /tmp/reattach.txt 5 '"type":"connected"'
 play reattach
 echo "@@unplug"
 found_again reattach
-wait $!
+wait $client $monitor
+kill $daemon
+wait $daemon
 cat /tmp/reattach.txt
 kill -0 $serve && echo "serve still running"
 end reattach
+begin spacenavd
+cat /tmp/spnav.txt
+sed 's/^/log /' /tmp/spacenavd.log
+end spacenavd
 
 begin serve
 kill $serve
