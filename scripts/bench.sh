@@ -12,5 +12,10 @@ if [ -z "${DISPLAY:-}" ]; then
 fi
 for program in build/bench/*_bench; do
   echo "== $program"
-  "${display[@]}" "$program"
+  if [ "$(basename "$program")" = serve_latency_bench ]; then
+    # It starts a spacenavd of its own, which binds /run/spnav.sock.
+    tests/input/run_in_private_run.sh "$program"
+  else
+    "${display[@]}" "$program"
+  fi
 done

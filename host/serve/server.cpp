@@ -55,8 +55,12 @@ bool same_identity(const BridgeSettings& a, const BridgeSettings& b) {
 
 class Server {
  public:
-  Server(const ServeOptions& options, const BridgeSettings& settings)
-      : options_(options), bridge_(settings, milliseconds_now()), worker_(options.port, false) {}
+  Server(const ServeOptions& options, const BridgeSettings& settings,
+         std::optional<UhidDevice> uhid)
+      : options_(options),
+        uhid_(std::move(uhid)),
+        bridge_(settings, milliseconds_now()),
+        worker_(options.port, false) {}
 
   int run(const std::function<bool()>& stop) {
     std::vector<input::InputEvent> events;
@@ -67,12 +71,11 @@ class Server {
       return 1;
     }
     std::string error;
-    std::optional<UhidDevice> opened = UhidDevice::open(options_.uhid_path, error);
-    if (!opened) {
+    if (!uhid_) uhid_ = UhidDevice::open(options_.uhid_path, error);
+    if (!uhid_) {
       std::cerr << kName << error << '\n';
       return 1;
     }
-    uhid_.emplace(std::move(*opened));
     if (!create()) return 1;
     for (; !stop(); sleep_ms = worker_.step(events)) {
       sleep_ms = std::min(sleep_ms, kLongestSleepMs);
@@ -212,7 +215,7 @@ class Server {
   }
 
   const ServeOptions& options_;
-  std::optional<UhidDevice> uhid_;  // opened once the port is
+  std::optional<UhidDevice> uhid_;  // opened once the port is, unless given
   VirtualBridge bridge_;
   input::SerialWorker worker_;
   bool recreate_due_ = false;
@@ -221,6 +224,11 @@ class Server {
 }  // namespace
 
 int serve(const ServeOptions& options, const std::function<bool()>& stop) {
+  return serve(options, std::nullopt, stop);
+}
+
+int serve(const ServeOptions& options, std::optional<UhidDevice> uhid,
+          const std::function<bool()>& stop) {
   std::string error;
   std::optional<BridgeSettings> settings = load_settings(options.settings_path, error);
   if (!settings) {
@@ -234,7 +242,7 @@ int serve(const ServeOptions& options, const std::function<bool()>& stop) {
       return 1;
     }
   }
-  Server server(options, *settings);
+  Server server(options, *settings, std::move(uhid));
   return server.run(stop);
 }
 

@@ -11,6 +11,7 @@
 #include <optional>
 #include <string>
 
+#include "host/serve/uhid_device.h"
 #include "protocol/hid_reports.h"
 
 namespace ballmouse::serve {
@@ -25,5 +26,9 @@ struct ServeOptions {
 // Serves until `stop` returns true (checked at least once a second and after every signal).
 // Messages go to stderr as "ballmouse serve: ..."; returns the exit status.
 int serve(const ServeOptions& options, const std::function<bool()>& stop);
+// The same on a uhid device already open instead of options.uhid_path: the latency benchmark
+// passes one end of a socketpair.
+int serve(const ServeOptions& options, std::optional<UhidDevice> uhid,
+          const std::function<bool()>& stop);
 
 }  // namespace ballmouse::serve

@@ -7,6 +7,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "host/serve/uhid_events.h"
@@ -24,6 +25,10 @@ class UhidDevice {
   // Opens `path` (/dev/uhid) for reading and writing, or nothing with the reason in `error`.
   static std::optional<UhidDevice> open(const std::string& path, std::string& error);
   UhidDevice(UhidDevice&& other) noexcept : fd_(other.fd_) { other.fd_ = -1; }
+  UhidDevice& operator=(UhidDevice&& other) noexcept {
+    std::swap(fd_, other.fd_);
+    return *this;
+  }
 
   int descriptor() const { return fd_; }
 
