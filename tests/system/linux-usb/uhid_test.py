@@ -71,6 +71,7 @@ class SerialLine:
         self.sock = None
         self.pty = None
         self.emulator = None
+        self.received = None  # what the ball receives, recorded since the last mark
         self.stopping = False
         self.thread = threading.Thread(target=self.relay, daemon=True)
 
@@ -108,6 +109,12 @@ class SerialLine:
         with self.lock:
             self.pty = os.open(link, os.O_RDWR | os.O_NOCTTY | os.O_NONBLOCK)
 
+    def mark(self, name):
+        with self.lock:
+            if self.received:
+                self.received.close()
+            self.received = open(self.work / f"{name}.received.bin", "wb")
+
     def unplug(self):
         """Closes the chardev for UNPLUGGED_S, then connects again; the ball plays on."""
         def cycle():
@@ -143,6 +150,8 @@ class SerialLine:
                             data = self.sock.recv(4096)
                             if data and self.pty is not None:
                                 os.write(self.pty, data)
+                            if data and self.received:
+                                self.received.write(data)
                         elif end == self.pty and self.pty is not None:
                             data = os.read(self.pty, 4096)
                             if data and self.sock is not None:
@@ -154,6 +163,8 @@ class SerialLine:
     def close(self):
         self.stopping = True
         self.stop_ball()
+        if self.received:
+            self.received.close()
         if self.sock:
             self.sock.close()
 
@@ -206,6 +217,8 @@ def run_guest(args, work, kernel, initramfs):
                 print(f"{time.monotonic() - boot:5.1f} s: {request}")
             if request.startswith("@@play "):
                 line.play(request.split(" ", 1)[1])
+            elif request.startswith("@@mark "):
+                line.mark(request.split(" ", 1)[1])
             elif request == "@@unplug":
                 line.unplug()
         qemu.wait()
@@ -272,6 +285,12 @@ def check_guest(args, work, console, status):
                       "set done" in lines and f"get sensitivity {SENSITIVITY}" in lines and
                       f"file sensitivity {SENSITIVITY}" in lines and "reset done" in lines,
                       "; ".join(l for l in lines if not l.startswith("{")))
+        led = work / "led.received.bin"
+        received = led.read_bytes() if led.exists() else b""
+        # docs/bridge.md §4.4: on a 4000 the LED going on is a beep, the command S.
+        results.check("LED report: the emulated ball receives the beep",
+                      b"S" in received and "written 04 01" in lines,
+                      f"the ball received {received!r} after the report")
         events = decoded("settings")
         got = guest.json_lines(lines)
         expected = [scaled(e["axes"], SENSITIVITY) for e in events if e["type"] == "motion"]

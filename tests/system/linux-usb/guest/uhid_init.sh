@@ -3,7 +3,8 @@
 # `ballmouse serve` on ttyS1, the 16550 UART whose other end is the host's emulated ball, and
 # runs each check's programs. Like init.sh it judges nothing: output goes to the console
 # between "@@begin NAME" and "@@end NAME". "@@play NAME" asks the host to start the ball's
-# script NAME (a fresh `ballmouse emulate`), "@@unplug" to close the serial line's chardev.
+# script NAME (a fresh `ballmouse emulate`), "@@mark NAME" to record what the ball receives from
+# then on as NAME, "@@unplug" to close the serial line's chardev.
 export PATH=/bin:/usr/bin:/usr/sbin HOME=/
 mount -t proc proc /proc
 mount -t sysfs sysfs /sys
@@ -63,6 +64,13 @@ ballmouse bridge get 2>&1 | sed 's/^/get /'
 ballmouse monitor --hid /dev/hidraw0 --json --duration 9 > /tmp/settings.txt 2>&1 &
 wait_for_text /tmp/settings.txt 5 '"type":"connected"'
 play settings
+# The LED output report through hidraw: the ball is to hear a beep.
+echo "@@mark led"
+usleep 300000
+printf '\004\001' | dd of=/dev/hidraw0 bs=2 count=1 2>/dev/null && echo "written 04 01"
+usleep 500000
+echo "@@mark after-led"
+printf '\004\000' | dd of=/dev/hidraw0 bs=2 count=1 2>/dev/null
 wait $!
 cat /tmp/settings.txt
 sed 's/^/file /' /tmp/serve.conf
