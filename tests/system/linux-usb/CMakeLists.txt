@@ -45,7 +45,7 @@ add_test(NAME linux-usb.qemu_guest
 set_tests_properties(linux-usb.qemu_guest PROPERTIES LABELS linux-usb TIMEOUT 120)
 
 # `ballmouse serve` through uhid in the same kernel: ttyS1 of the guest is fed by `ballmouse
-# emulate` here (docs/testing.md §6.11). About 70 s here with the kernel cached.
+# emulate` here (docs/testing.md §6.11). 64 to 75 s here with the kernel cached.
 add_test(NAME uhid.qemu_guest
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/uhid_test.py
                  --ballmouse $<TARGET_FILE:ballmouse>
