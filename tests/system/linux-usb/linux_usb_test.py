@@ -141,14 +141,15 @@ def download_package(package, cache):
     return debs[-1]
 
 
-def fetch_kernel(cache):
-    """vmlinuz and the modules of MODULES for the current Debian ABI, unpacked once into the
-    cache (never installed) and reused from there. When the package lists name a kernel the
-    mirror no longer has, the test refreshes its own lists once and asks again."""
+def fetch_kernel(cache, modules=MODULES, flavour=""):
+    """vmlinuz and the modules of `modules` for the current Debian ABI, unpacked once into the
+    cache (never installed) as ABI + flavour (one folder per guest's module set), reused from
+    there. When the package lists name a kernel the mirror no longer has, the test refreshes its
+    own lists once and asks again."""
     cache.mkdir(parents=True, exist_ok=True)
     for attempt in range(2):
         abi = kernel_abi(cache)
-        unpacked = cache / abi
+        unpacked = cache / (abi + flavour)
         if (unpacked / "vmlinuz").exists():
             print(f"kernel {abi}: cached in {unpacked}")
             return abi, unpacked
@@ -161,7 +162,7 @@ def fetch_kernel(cache):
     else:
         raise Failure("cannot download the kernel from Debian, even with fresh package lists")
     partial = pathlib.Path(tempfile.mkdtemp(prefix=f"{abi}.partial.", dir=cache))
-    members = ["./boot/vmlinuz-" + abi] + [f"./lib/modules/{abi}/kernel/{m}" for m in MODULES]
+    members = ["./boot/vmlinuz-" + abi] + [f"./lib/modules/{abi}/kernel/{m}" for m in modules]
     tar = subprocess.Popen(["tar", "-x", "-C", str(partial)] + members, stdin=subprocess.PIPE)
     extract = subprocess.run(["dpkg-deb", "--fsys-tarfile", str(deb)], stdout=tar.stdin)
     tar.stdin.close()
@@ -219,9 +220,16 @@ def build_initramfs(args, kernel, abi, work):
         shutil.copy2(modules / module, rootfs / "modules" / pathlib.Path(module).name)
     (rootfs / "modules" / "order").write_text(
         "".join(pathlib.Path(m).name + "\n" for m in MODULES))
-    shutil.copy2(args.init, rootfs / "init")
-    (rootfs / "init").chmod(0o755)
+    return pack_initramfs(rootfs, busybox, args.init, work)
 
+
+def pack_initramfs(rootfs, busybox, init, work):
+    """The rootfs with `init` as /init and the helpers it sources (guest/functions.sh), as
+    a gzipped newc cpio archive."""
+    shutil.copy2(init, rootfs / "init")
+    (rootfs / "init").chmod(0o755)
+    shutil.copy2(pathlib.Path(__file__).resolve().parent / "guest" / "functions.sh",
+                 rootfs / "functions.sh")
     files = subprocess.run(["find", "."], cwd=rootfs, capture_output=True, check=True).stdout
     archive = subprocess.run([busybox, "cpio", "-o", "-H", "newc"], cwd=rootfs, input=files,
                              capture_output=True, check=True).stdout
@@ -552,34 +560,43 @@ def check_guest(args, work, console, qemu_status, server_status):
     return results
 
 
-def main():
-    parser = argparse.ArgumentParser(description=__doc__)
-    for option in ["--server", "--attach", "--evdev-dump", "--ballmouse", "--spnav-client",
-                   "--init", "--workdir"]:
+def guest_test(description, options, modules, flavour, build, boot, check):
+    """What every guest test does around its own steps: its options (each required) and the
+    kernel cache's, QEMU and the kernel with `modules` (fetch_kernel), the initramfs that `build`
+    makes, the guest that `boot` runs and what `check` makes of it. Returns the exit status."""
+    parser = argparse.ArgumentParser(description=description)
+    for option in options:
         parser.add_argument(option, required=True)
     parser.add_argument("--cache", default=os.path.join(
         os.environ.get("XDG_CACHE_HOME") or os.path.expanduser("~/.cache"), "ballmouse",
         "linux-usb"))
     args = parser.parse_args()
     started = time.monotonic()
-    if shutil.which("qemu-system-x86_64") is None:
-        raise Failure("qemu-system-x86_64 is not installed (qemu-system-x86, scripts/setup.sh)")
-    work = pathlib.Path(args.workdir).resolve()
-    shutil.rmtree(work, ignore_errors=True)
-    work.mkdir(parents=True)
+    try:
+        if shutil.which("qemu-system-x86_64") is None:
+            raise Failure("qemu-system-x86_64 is not installed (qemu-system-x86, "
+                          "scripts/setup.sh)")
+        work = pathlib.Path(args.workdir).resolve()
+        shutil.rmtree(work, ignore_errors=True)
+        work.mkdir(parents=True)
 
-    abi, kernel = fetch_kernel(pathlib.Path(args.cache))
-    initramfs = build_initramfs(args, kernel, abi, work)
-    print(f"prepared in {time.monotonic() - started:.1f} s")
-    results = check_guest(args, work, *run_guest(args, work, kernel, initramfs))
+        abi, kernel = fetch_kernel(pathlib.Path(args.cache), modules, flavour)
+        initramfs = build(args, kernel, abi, work)
+        print(f"prepared in {time.monotonic() - started:.1f} s")
+        results = check(args, work, *boot(args, work, kernel, initramfs))
+    except Failure as failure:
+        print(f"FAIL: {failure}")
+        return 1
     print(f"{results.passed} passed, {results.failed} failed, "
           f"in {time.monotonic() - started:.1f} s")
     return 0 if results.failed == 0 and results.passed > 0 else 1
 
 
+def main():
+    return guest_test(__doc__, ["--server", "--attach", "--evdev-dump", "--ballmouse",
+                                "--spnav-client", "--init", "--workdir"],
+                      MODULES, "", build_initramfs, run_guest, check_guest)
+
+
 if __name__ == "__main__":
-    try:
-        sys.exit(main())
-    except Failure as failure:
-        print(f"FAIL: {failure}")
-        sys.exit(1)
+    sys.exit(main())
