@@ -7,7 +7,7 @@ if(NOT AVR_GXX)
                       "or configure with -DBALLMOUSE_FIRMWARE=OFF")
 endif()
 
-set(BALLMOUSE_BOARD pro_micro CACHE STRING "Board the bridge firmware is built for: pro_micro, leonardo or teensy2")
+set(BALLMOUSE_BOARD pro_micro CACHE STRING "Board the bridge firmware is built for: pro_micro, leonardo, teensy2 or dfu")
 
 ExternalProject_Add(firmware
   SOURCE_DIR ${PROJECT_SOURCE_DIR}/firmware

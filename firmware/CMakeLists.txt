@@ -15,9 +15,9 @@ add_link_options(-mrelax)
 set(CMAKE_INTERPROCEDURAL_OPTIMIZATION ON)
 
 set(BALLMOUSE_BOARD pro_micro CACHE STRING "Board the firmware is built for")
-set_property(CACHE BALLMOUSE_BOARD PROPERTY STRINGS pro_micro leonardo teensy2)
-if(NOT BALLMOUSE_BOARD MATCHES "^(pro_micro|leonardo|teensy2)$")
-  message(FATAL_ERROR "BALLMOUSE_BOARD must be pro_micro, leonardo or teensy2")
+set_property(CACHE BALLMOUSE_BOARD PROPERTY STRINGS pro_micro leonardo teensy2 dfu)
+if(NOT BALLMOUSE_BOARD MATCHES "^(pro_micro|leonardo|teensy2|dfu)$")
+  message(FATAL_ERROR "BALLMOUSE_BOARD must be pro_micro, leonardo, teensy2 or dfu")
 endif()
 
 # 28 KiB leaves the top 4 KiB of the 32 KiB flash to a bootloader (Caterina); the 2.5 KiB of RAM
@@ -42,20 +42,28 @@ file(GLOB BALLMOUSE_FIRMWARE_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/drivers/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/usb/*.cpp)
 
-add_executable(ballmouse-bridge ${BALLMOUSE_FIRMWARE_SOURCES})
-string(TOUPPER ${BALLMOUSE_BOARD} board_macro)
-target_compile_definitions(ballmouse-bridge PRIVATE BALLMOUSE_BOARD_${board_macro})
-target_include_directories(ballmouse-bridge PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_compile_options(ballmouse-bridge PRIVATE -Wshadow -Wconversion -Wno-sign-conversion)
-target_link_libraries(ballmouse-bridge PRIVATE ballmouse_protocol)
+# One bridge firmware for `board`, written as <target>.elf and .hex in `directory`, its size
+# checked against the limits.
+function(add_bridge_firmware target board directory)
+  add_executable(${target} ${BALLMOUSE_FIRMWARE_SOURCES})
+  string(TOUPPER ${board} board_macro)
+  target_compile_definitions(${target} PRIVATE BALLMOUSE_BOARD_${board_macro})
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+  target_compile_options(${target} PRIVATE -Wshadow -Wconversion -Wno-sign-conversion)
+  target_link_libraries(${target} PRIVATE ballmouse_protocol)
+  set_target_properties(${target} PROPERTIES SUFFIX .elf RUNTIME_OUTPUT_DIRECTORY ${directory})
+  add_custom_command(TARGET ${target} POST_BUILD
+    COMMAND ${CMAKE_OBJCOPY} -O ihex -R .eeprom $<TARGET_FILE:${target}> ${directory}/${target}.hex
+    COMMAND ${CMAKE_COMMAND} -DSIZE_TOOL=${CMAKE_SIZE} -DELF=$<TARGET_FILE:${target}>
+            -DFLASH_LIMIT=${BALLMOUSE_FLASH_LIMIT} -DRAM_LIMIT=${BALLMOUSE_RAM_LIMIT}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/check_size.cmake
+    BYPRODUCTS ${directory}/${target}.hex
+    VERBATIM)
+endfunction()
+
 # Tools and documents rely on build/firmware/ballmouse-bridge.elf and .hex.
-set_target_properties(ballmouse-bridge PROPERTIES SUFFIX .elf
-                      RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-add_custom_command(TARGET ballmouse-bridge POST_BUILD
-  COMMAND ${CMAKE_OBJCOPY} -O ihex -R .eeprom $<TARGET_FILE:ballmouse-bridge>
-          ${CMAKE_BINARY_DIR}/ballmouse-bridge.hex
-  COMMAND ${CMAKE_COMMAND} -DSIZE_TOOL=${CMAKE_SIZE} -DELF=$<TARGET_FILE:ballmouse-bridge>
-          -DFLASH_LIMIT=${BALLMOUSE_FLASH_LIMIT} -DRAM_LIMIT=${BALLMOUSE_RAM_LIMIT}
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_size.cmake
-  BYPRODUCTS ${CMAKE_BINARY_DIR}/ballmouse-bridge.hex
-  VERBATIM)
+add_bridge_firmware(ballmouse-bridge ${BALLMOUSE_BOARD} ${CMAKE_BINARY_DIR})
+# Every board's build, for the tests of what differs between boards (the bootloader entry).
+foreach(board IN ITEMS pro_micro leonardo teensy2 dfu)
+  add_bridge_firmware(ballmouse-bridge-${board} ${board} ${CMAKE_BINARY_DIR}/boards)
+endforeach()

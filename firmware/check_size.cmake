@@ -7,7 +7,8 @@ endif()
 string(REGEX MATCH "\n *([0-9]+)[ \t]+([0-9]+)[ \t]+([0-9]+)" m "${out}")
 math(EXPR flash "${CMAKE_MATCH_1} + ${CMAKE_MATCH_2}")
 math(EXPR ram "${CMAKE_MATCH_2} + ${CMAKE_MATCH_3}")
-message(STATUS "ballmouse-bridge on ATmega32U4: flash ${flash} of ${FLASH_LIMIT} bytes, "
+get_filename_component(name ${ELF} NAME_WE)
+message(STATUS "${name} on ATmega32U4: flash ${flash} of ${FLASH_LIMIT} bytes, "
                "static RAM ${ram} of ${RAM_LIMIT} bytes")
 if(flash GREATER FLASH_LIMIT)
   message(FATAL_ERROR "flash ${flash} bytes is over the ${FLASH_LIMIT}-byte limit")

@@ -65,6 +65,7 @@ constexpr uint8_t kRzUsage = 0x35;
 constexpr uint8_t kGenericIndicatorUsage = 0x4B;
 constexpr uint8_t kVendorCollectionUsage = 0x01;
 constexpr uint8_t kSettingsRecordUsage = 0x02;
+constexpr uint8_t kBootloaderRequestUsage = 0x03;
 
 // Unit 0x11: system SI linear (nibble 0 = 1), length to the power 1 (nibble 1 = 1): centimetre.
 constexpr uint8_t kUnitCentimetre = 0x11;
@@ -191,9 +192,9 @@ struct ExponentNibble {
     HID_OUTPUT(kPadding), \
   HID_END_COLLECTION
 
-// Feature report 0x42: the settings record as opaque bytes, in a Logical collection of its own
-// on our vendor page (docs/bridge.md §2).
-#define BRIDGE_SETTINGS_REPORT \
+// Feature reports 0x42, the settings record, and 0x43, the bootloader request, as opaque bytes,
+// in a Logical collection of their own on our vendor page (docs/bridge.md §2).
+#define BRIDGE_VENDOR_REPORTS \
   HID_USAGE_PAGE_16(kBridgeVendorUsagePage), \
   HID_USAGE(kVendorCollectionUsage), \
   HID_COLLECTION(kLogical), \
@@ -203,6 +204,10 @@ struct ExponentNibble {
     HID_LOGICAL_MAXIMUM_16(0xFF), \
     HID_REPORT_SIZE(8), \
     HID_REPORT_COUNT(kBridgeSettingsLength), \
+    HID_FEATURE(kData | kVariable | kAbsolute), \
+    HID_REPORT_ID(kBootloaderReportId), \
+    HID_USAGE(kBootloaderRequestUsage), \
+    HID_REPORT_COUNT(kBootloaderRequestLength), \
     HID_FEATURE(kData | kVariable | kAbsolute), \
   HID_END_COLLECTION
 
@@ -285,7 +290,7 @@ constexpr uint8_t kSpaceMouseProReportDescriptor[] BALLMOUSE_FLASH = {
     THREEDCONNEXION_FEATURE(0x15, kOneByteFeature),
     HID_END_COLLECTION,
 
-    BRIDGE_SETTINGS_REPORT,
+    BRIDGE_VENDOR_REPORTS,
     HID_END_COLLECTION,
 };
 static_assert(sizeof(kSpaceMouseProReportDescriptor) == kSpaceMouseProReportDescriptorLength,
@@ -315,7 +320,7 @@ constexpr uint8_t kGenericReportDescriptor[] BALLMOUSE_FLASH = {
     HID_END_COLLECTION,
 
     BRIDGE_LED_REPORT,
-    BRIDGE_SETTINGS_REPORT,
+    BRIDGE_VENDOR_REPORTS,
     HID_END_COLLECTION,
 };
 static_assert(sizeof(kGenericReportDescriptor) == kGenericReportDescriptorLength,
@@ -329,6 +334,7 @@ const uint8_t* hid_report_descriptor(Personality personality, size_t* length) {
 
 size_t feature_report_length(const PersonalityProfile& profile, uint8_t report_id) {
   if (report_id == kSettingsReportId) return kBridgeSettingsLength;
+  if (report_id == kBootloaderReportId) return kBootloaderRequestLength;
   for (uint8_t i = 0; i < profile.vendor_feature_count; ++i) {
     FeatureReportRange range;
     flash_copy(&range, &profile.vendor_features[i], sizeof range);

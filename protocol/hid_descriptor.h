@@ -36,8 +36,8 @@ constexpr uint16_t kBridgeVendorUsagePage = 0xFF42;
 
 // Checked against the arrays' own initialisers in hid_descriptor.cpp (the declarations below
 // leave the bound open so that a miscounted length cannot zero-pad a descriptor).
-constexpr size_t kSpaceMouseProReportDescriptorLength = 294;
-constexpr size_t kGenericReportDescriptorLength = 128;
+constexpr size_t kSpaceMouseProReportDescriptorLength = 302;
+constexpr size_t kGenericReportDescriptorLength = 136;
 
 extern const uint8_t kSpaceMouseProReportDescriptor[] BALLMOUSE_FLASH;
 extern const uint8_t kGenericReportDescriptor[] BALLMOUSE_FLASH;

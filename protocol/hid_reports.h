@@ -40,6 +40,12 @@ constexpr uint8_t kLedReportId = 4;
 // No 3Dconnexion device uses 0x42 (docs/bridge.md §2: none of docs/hid-devices.md §2.2 to §2.5, nor
 // 0x1C/0x1D).
 constexpr uint8_t kSettingsReportId = 0x42;
+// Feature report 0x43: written with exactly this payload, the bridge enters its bootloader
+// (docs/bridge.md §6.1); any other payload is refused, so nothing enters it by accident. It
+// reads as zeros.
+constexpr uint8_t kBootloaderReportId = 0x43;
+constexpr size_t kBootloaderRequestLength = 4;
+constexpr uint32_t kBootloaderRequestMagic = 0x746F6F62;  // little-endian: "boot"
 
 // Logical range of every axis field, as real devices declare it (docs/hid-devices.md §2.1).
 constexpr int16_t kHidAxisMax = 350;

@@ -1,6 +1,7 @@
 #include "firmware/app/bridge.h"
 
 #include "firmware/app/settings_store.h"
+#include "firmware/drivers/bootloader.h"
 #include "firmware/drivers/eeprom_store.h"
 #include "firmware/drivers/status_led.h"
 #include "firmware/drivers/uart.h"
@@ -25,6 +26,13 @@ uint8_t count_bits(uint32_t bits) {
   for (; bits != 0; bits &= bits - 1)
     ++count;
   return count;
+}
+
+bool is_bootloader_request(const uint8_t* payload) {
+  uint32_t value = 0;
+  for (size_t i = kBootloaderRequestLength; i-- > 0;)
+    value = value << 8 | payload[i];
+  return value == kBootloaderRequestMagic;
 }
 
 bool is_malformed(ErrorCode error) {
@@ -199,7 +207,8 @@ void Bridge::apply_settings(const BridgeSettings& settings, uint32_t now_ms) {
 }
 
 // After a change of identity: let the request's status stage finish, drop off the bus, and come
-// back as the new device, so the host reads the new descriptors (docs/bridge.md §1).
+// back as the new device, so the host reads the new descriptors (docs/bridge.md §1). After the
+// bootloader request, the bootloader takes the bus instead (docs/bridge.md §6.1).
 void Bridge::reenumerate(uint32_t now_ms) {
   switch (reenumeration_) {
     case Reenumeration::none:
@@ -212,6 +221,7 @@ void Bridge::reenumerate(uint32_t now_ms) {
       return;
     case Reenumeration::detached:
       if (now_ms - reenumeration_since_ms_ < kDetachedMs) return;
+      if (bootloader_requested_) bootloader_enter();
       usb_descriptors_set_identity(settings_);
       pacer_.restart(now_ms);
       reenumeration_ = Reenumeration::none;
@@ -266,6 +276,13 @@ bool Bridge::set_report(uint8_t report_type, uint8_t report_id, const uint8_t* d
   if (report_type != kHidFeatureReport) return false;
   const size_t expected = feature_report_length(profile, report_id);
   if (expected == 0 || length != expected + 1) return false;
+  if (report_id == kBootloaderReportId) {
+    if (!is_bootloader_request(data + 1)) return false;
+    bootloader_requested_ = true;
+    reenumeration_ = Reenumeration::due;
+    reenumeration_since_ms_ = now_ms_;
+    return true;
+  }
   if (report_id != kSettingsReportId) return true;  // vendor features: accepted, ignored
   BridgeSettings settings = settings_;
   if (decode_bridge_settings(data + 1, expected, &settings) != SettingsError::none) return false;

@@ -1,7 +1,8 @@
 // The bridge application: the serial device's events through protocol/bridge_mapping.h into
 // the report pacer, the HID reports the host reads and writes (LED, settings, vendor features),
 // the settings and their EEPROM copy, re-enumeration when the USB identity changes, the
-// default-restore chord and the board LED. main.cpp runs its tasks in a loop.
+// bootloader request, the default-restore chord and the board LED. main.cpp runs its tasks in a
+// loop.
 #pragma once
 
 #include <stdint.h>
@@ -72,6 +73,7 @@ class Bridge {
   bool host_led_ = false;
   bool device_ready_seen_ = false;
   Reenumeration reenumeration_ = Reenumeration::none;
+  bool bootloader_requested_ = false;  // the detach ends in the bootloader, not a new attach
   uint32_t reenumeration_since_ms_ = 0;
   bool error_shown_ = false;
   uint32_t last_error_ms_ = 0;

@@ -48,4 +48,18 @@ bool write_bridge_settings(HidDevice& device, const BridgeSettings& settings, st
   return true;
 }
 
+bool request_bridge_bootloader(HidDevice& device, std::string& error) {
+  std::array<std::uint8_t, 1 + kBootloaderRequestLength> report{};
+  report[0] = kBootloaderReportId;
+  for (std::size_t i = 0; i < kBootloaderRequestLength; ++i)
+    report[1 + i] = static_cast<std::uint8_t>(kBootloaderRequestMagic >> (8 * i));
+  if (device.send_feature_report(report) < 0) {
+    error =
+        "the bridge did not take SET_REPORT for feature report 0x43 (its firmware may be "
+        "older than the bootloader request)";
+    return false;
+  }
+  return true;
+}
+
 }  // namespace ballmouse::input

@@ -1,8 +1,8 @@
 // `ballmouse bridge get [--json] | set KEY VALUE | reset`, each with [--path PATH] before or after
 // the verb: reads and writes the bridge's settings through its feature report 0x42
-// (protocol/bridge_settings.h). A value is checked before any bridge is looked for.
-// The bridge is the HID 6-DOF device whose serial number starts with "ballmouse"
-// (docs/hid-devices.md §2.8);
+// (protocol/bridge_settings.h). `bootloader` and `flash` are bridge_flash_command.cpp's. A value is
+// checked before any bridge is looked for. The bridge is the HID 6-DOF device whose serial number
+// starts with "ballmouse" (docs/hid-devices.md §2.8);
 // --path picks one when there are several.
 #include <iostream>
 #include <memory>
@@ -12,6 +12,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "bridge_lookup.h"
 #include "command_line.h"
 #include "commands.h"
 #include "host/common/json_text.h"
@@ -24,8 +25,6 @@ namespace ballmouse {
 
 namespace {
 
-constexpr const char* kName = "ballmouse bridge: ";
-
 struct BridgeOptions {
   std::string path;
   bool json = false;
@@ -34,34 +33,6 @@ struct BridgeOptions {
 };
 
 enum class BridgeAction { get, set, reset };
-
-// The one bridge to talk to, opened; nullptr after saying why not.
-std::unique_ptr<input::HidDevice> open_bridge(input::HidBackend& backend, const std::string& path,
-                                              input::HidDeviceEntry& chosen) {
-  const std::vector<input::HidDeviceEntry> all = backend.enumerate();
-  const std::vector<input::HidDeviceEntry> devices = input::select_6dof_devices(all);
-  std::vector<input::HidDeviceEntry> bridges = input::find_bridges(devices);
-  if (!path.empty()) {
-    std::erase_if(bridges, [&path](const auto& entry) { return entry.path != path; });
-  }
-  if (bridges.empty()) {
-    std::cerr << kName << "no ballmouse bridge found" << (path.empty() ? "" : " at " + path)
-              << " (a bridge's USB serial number starts with \"ballmouse\"; `ballmouse devices` "
-                 "lists what is there)\n";
-    return nullptr;
-  }
-  if (bridges.size() > 1) {
-    std::cerr << kName << "several bridges; choose one with --path:\n";
-    for (const input::HidDeviceEntry& entry : bridges) {
-      std::cerr << "  " << entry.path << "  serial " << entry.serial_number << '\n';
-    }
-    return nullptr;
-  }
-  chosen = bridges.front();
-  input::HidOpenResult opened = backend.open(chosen.path);
-  if (!opened.device) std::cerr << kName << chosen.path << ": " << opened.message << '\n';
-  return std::move(opened.device);
-}
 
 void print_settings(const BridgeSettings& settings, bool json) {
   const auto items = input::format_bridge_settings(settings);
@@ -145,8 +116,8 @@ int run_bridge(BridgeAction action, const BridgeOptions& options) {
 
 void add_bridge_command(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<BridgeOptions>();
-  CLI::App* command =
-      app.add_subcommand("bridge", "Read or change the ballmouse bridge's settings over USB");
+  CLI::App* command = app.add_subcommand(
+      "bridge", "Read or change the ballmouse bridge's settings over USB, or flash it");
   command->require_subcommand(1);
   command->add_option("--path", options->path, "The bridge's HID path, when there are several");
 
@@ -166,6 +137,8 @@ void add_bridge_command(CLI::App& app, int& exit_code) {
 
   CLI::App* reset = command->add_subcommand("reset", "Write the default settings")->fallthrough();
   reset->callback([options, &exit_code] { exit_code = run_bridge(BridgeAction::reset, *options); });
+
+  add_bridge_flash_commands(*command, options->path, exit_code);
 }
 
 }  // namespace ballmouse

@@ -42,6 +42,9 @@ foreach(source IN LISTS test_sources)
                                   REQUIRED_FILES ${BALLMOUSE_BRIDGE_ELF})
 endforeach()
 target_link_libraries(sim_hidapi_test PRIVATE ballmouse_sim_hidapi)
+# Every board's build (firmware/CMakeLists.txt), for what differs between boards.
+target_compile_definitions(bootloader_test
+  PRIVATE BALLMOUSE_BOARD_ELF_DIR="${CMAKE_BINARY_DIR}/firmware/boards")
 
 # The latency benchmark: built on demand with the other benchmarks (`--target bench`).
 add_executable(bridge_latency_bench EXCLUDE_FROM_ALL latency_bench.cpp)

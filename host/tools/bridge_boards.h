@@ -1,0 +1,35 @@
+// What `ballmouse bridge flash` needs to know of each board the firmware supports
+// (firmware/board.h): its bootloader, how that bootloader shows up on USB, where it starts in
+// flash, and the Debian program that writes firmware through it. One row per board.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+
+namespace ballmouse {
+
+enum class Bootloader { caterina, halfkay, dfu };
+
+struct UsbIds {
+  std::uint16_t vendor;
+  std::uint16_t product;
+};
+
+struct BridgeBoard {
+  std::string_view name;
+  Bootloader bootloader;
+  std::span<const UsbIds> bootloader_ids;
+  std::uint32_t bootloader_start;  // byte address: the firmware must end below it
+  std::string_view program;        // on PATH
+  std::string_view package;        // the Debian package that has it
+};
+
+std::span<const BridgeBoard> bridge_boards();
+const BridgeBoard* find_bridge_board(std::string_view name);
+std::string bridge_board_names();  // "pro_micro|leonardo|..."
+std::string_view bootloader_name(Bootloader bootloader);
+
+}  // namespace ballmouse
