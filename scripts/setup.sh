@@ -24,6 +24,8 @@ packages=(
   qemu-system-x86 busybox-static
   # firmware
   gcc-avr avr-libc binutils-avr simavr libsimavr-dev libelf-dev
+  # the programs `ballmouse bridge flash` runs (Caterina, HalfKay, factory DFU)
+  avrdude teensy-loader-cli dfu-programmer
 )
 
 missing=()

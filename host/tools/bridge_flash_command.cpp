@@ -39,6 +39,12 @@ struct FlashOptions {
   double timeout_seconds = kDefaultTimeoutSeconds;
 };
 
+std::string seconds_text(double seconds) {
+  std::ostringstream out;
+  out << seconds << " s";
+  return out.str();
+}
+
 std::chrono::milliseconds timeout_of(const FlashOptions& options) {
   return std::chrono::milliseconds(static_cast<long long>(options.timeout_seconds * 1000));
 }
@@ -93,9 +99,9 @@ std::optional<WaitingBootloader> reach_bootloader(const BridgeBoard& board,
     for (const UsbIds& id : board.bootloader_ids)
       ids << ' ' << input::vendor_product_text(id.vendor, id.product);
     std::cerr << kName << bootloader_name(board.bootloader) << " did not appear within "
-              << std::chrono::duration<double>(timeout).count() << " s (looked for USB IDs"
-              << ids.str() << "); is --board " << board.name << " right? Otherwise "
-              << by_hand(board) << '\n';
+              << seconds_text(std::chrono::duration<double>(timeout).count())
+              << " (looked for USB IDs" << ids.str() << "); is --board " << board.name
+              << " right? Otherwise " << by_hand(board) << '\n';
     return std::nullopt;
   }
   std::cout << bootloader_name(board.bootloader) << " is waiting at " << where(*waiting) << '\n';
@@ -182,12 +188,19 @@ int run_flash(const FlashOptions& options, const std::string& bridge_path) {
             << '\n';
   std::cout.flush();
   for (const std::vector<std::string>& step : program_steps(board, waiting.port, options.file)) {
-    const ProgramResult result = run_program(*program, step);
+    const ProgramResult result = run_program(*program, step, timeout_of(options));
     if (result.exit_status == 0) continue;
-    const std::string what = verification_failed(result.output)
-                                 ? "verification failed: the flash does not hold the file"
-                                 : std::string(board.program) + " failed (exit status " +
-                                       std::to_string(result.exit_status) + ")";
+    if (!result.output.empty() && result.output.back() != '\n') std::cerr << '\n';
+    std::string what = std::string(board.program) + " failed (exit status " +
+                       std::to_string(result.exit_status) + ")";
+    if (result.stalled) {
+      what = std::string(board.program) + " made no progress for " +
+             seconds_text(options.timeout_seconds) +
+             " and was stopped (was the board "
+             "unplugged or reset?)";
+    } else if (verification_failed(result.output)) {
+      what = "verification failed: the flash does not hold the file";
+    }
     std::cerr << kName << what
               << ". The bridge may hold no working firmware now; the bootloader then stays "
                  "until it is written again, so run this command again. If it does not find "
@@ -197,8 +210,9 @@ int run_flash(const FlashOptions& options, const std::string& bridge_path) {
   }
   std::cout << "written and verified\n";
   if (!wait_for_bridge(timeout_of(options))) {
-    std::cerr << kName << "the bridge did not come back within " << options.timeout_seconds
-              << " s; unplug it and plug it in again. If it still does not show up, "
+    std::cerr << kName << "the bridge did not come back within "
+              << seconds_text(options.timeout_seconds)
+              << "; unplug it and plug it in again. If it still does not show up, "
               << by_hand(board) << '\n';
     return kExitFailure;
   }
@@ -211,7 +225,8 @@ void add_common_options(CLI::App& command, FlashOptions& options) {
       ->capture_default_str();
   command
       .add_option("--timeout", options.timeout_seconds,
-                  "Seconds to wait for the bootloader, and for the bridge to come back")
+                  "Seconds to wait at each step: for the bootloader, for the programmer's "
+                  "progress, for the bridge to come back")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
 }

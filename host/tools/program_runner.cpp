@@ -1,9 +1,11 @@
 #include "program_runner.h"
 
+#include <poll.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <csignal>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -24,7 +26,8 @@ std::optional<std::string> find_program(const std::string& name) {
   return std::nullopt;
 }
 
-ProgramResult run_program(const std::string& path, const std::vector<std::string>& arguments) {
+ProgramResult run_program(const std::string& path, const std::vector<std::string>& arguments,
+                          std::chrono::milliseconds stall_limit) {
   ProgramResult result;
   int pipe_ends[2];
   if (::pipe(pipe_ends) != 0) {
@@ -54,6 +57,14 @@ ProgramResult run_program(const std::string& path, const std::vector<std::string
   }
   char buffer[4096];
   for (;;) {
+    pollfd output{pipe_ends[0], POLLIN, 0};
+    const int ready = ::poll(&output, 1, static_cast<int>(stall_limit.count()));
+    if (ready < 0 && errno == EINTR) continue;
+    if (ready == 0) {
+      result.stalled = true;
+      ::kill(child, SIGKILL);
+      break;
+    }
     const ssize_t count = ::read(pipe_ends[0], buffer, sizeof buffer);
     if (count < 0 && errno == EINTR) continue;
     if (count <= 0) break;

@@ -290,6 +290,7 @@ TEST(HidDescriptor, EveryReportIsWholeBytesOfTheDocumentedSize) {
         {{Main::input, 3}, personality == Personality::generic ? 2u * 8 : 6u * 8},
         {{Main::output, 4}, 1 * 8},
         {{Main::feature, 0x42}, 8 * static_cast<uint32_t>(kBridgeSettingsLength)},
+        {{Main::feature, 0x43}, 8 * static_cast<uint32_t>(kBootloaderRequestLength)},
     };
     if (personality == Personality::spacemouse_pro) {
       for (const auto& [id, bytes] : kProVendorFeatureBytes)
@@ -450,6 +451,20 @@ TEST(HidDescriptor, SettingsReportIsInItsOwnVendorCollectionNotOnThe3DconnexionP
     EXPECT_NE(page, 0xFF00u);
     EXPECT_EQ(page, kBridgeVendorUsagePage);
     EXPECT_EQ(field.usages[0] >> 16, page);
+  }
+}
+
+TEST(HidDescriptor, BootloaderRequestSharesTheSettingsVendorCollection) {
+  for (const Personality personality : kPersonalities) {
+    const Walk w = walk(personality);
+    const auto request = fields_of(w, Main::feature, kBootloaderReportId);
+    const auto settings = fields_of(w, Main::feature, kSettingsReportId);
+    ASSERT_EQ(request.size(), 1u);
+    ASSERT_EQ(settings.size(), 1u);
+    EXPECT_EQ(request[0]->globals.report_size, 8u);
+    ASSERT_EQ(request[0]->enclosing.size(), 2u);
+    EXPECT_EQ(request[0]->enclosing[1].usage, settings[0]->enclosing[1].usage);
+    EXPECT_EQ(request[0]->usages[0] >> 16, kBridgeVendorUsagePage);
   }
 }
 

@@ -23,6 +23,16 @@ add_test(NAME system.serial_cli
                  --ballmouse $<TARGET_FILE:ballmouse>)
 set_tests_properties(system.serial_cli PROPERTIES LABELS system TIMEOUT 90)
 
+# `ballmouse bridge flash` writing the firmware's .hex with the real avrdude into a test-only
+# AVR109 bootloader on a pty (avr109_responder.py).
+if(BALLMOUSE_FIRMWARE)
+  add_test(NAME system.flash_cli
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/flash_cli_test.py
+                   --ballmouse $<TARGET_FILE:ballmouse>
+                   --hex ${CMAKE_BINARY_DIR}/firmware/ballmouse-bridge.hex)
+  set_tests_properties(system.flash_cli PROPERTIES LABELS system TIMEOUT 180)
+endif()
+
 if(NOT BALLMOUSE_SYSTEM_TESTS)
   return()
 endif()
