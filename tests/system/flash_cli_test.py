@@ -74,19 +74,22 @@ def main():
         return subprocess.run([arguments.ballmouse, "bridge", "flash", *map(str, options)],
                               capture_output=True, text=True, env=environment, timeout=120)
 
-    def standing(responder):
+    def flash_into(responder, *options, environment=env):
+        """Stands the responder where sysfs says Caterina's port is, runs the command, and hangs
+        the responder up."""
         if port.is_symlink():
             port.unlink()
         port.symlink_to(responder.port)
-        return responder
+        result = flash(*options, environment=environment)
+        responder.close()
+        return result
 
     def described(result):
         return f"exit {result.returncode}\nstdout:\n{result.stdout}\nstderr:\n{result.stderr}"
 
     # A whole write, found through sysfs.
-    responder = standing(Avr109Responder())
-    result = flash(arguments.hex, "--board", "pro_micro", "--timeout", "3")
-    responder.close()
+    responder = Avr109Responder()
+    result = flash_into(responder, arguments.hex, "--board", "pro_micro", "--timeout", "3")
     check(f"Caterina is already waiting at {port} (USB device 1-2)" in result.stdout,
           "the waiting bootloader was not found: " + described(result))
     check("written and verified" in result.stdout, "no success line: " + described(result))
@@ -97,9 +100,8 @@ def main():
           "no bridge can come back here, and the command must say so: " + described(result))
 
     # Cut off halfway: reported, then a second run (given the port) succeeds.
-    responder = standing(Avr109Responder(cut_after_blocks=40))
-    result = flash(arguments.hex, "--timeout", "3")
-    responder.close()
+    responder = Avr109Responder(cut_after_blocks=40)
+    result = flash_into(responder, arguments.hex, "--timeout", "3")
     check(result.returncode == 1 and "avrdude made no progress for 3 s" in result.stderr
           and "run this command again" in result.stderr,
           "the cut-off write was not reported: " + described(result))
@@ -112,9 +114,8 @@ def main():
           "the second run did not write the whole file: " + described(result))
 
     # A byte stored wrong: avrdude's read-back finds it.
-    responder = standing(Avr109Responder(corrupt_address=0x100))
-    result = flash(arguments.hex, "--timeout", "3")
-    responder.close()
+    responder = Avr109Responder(corrupt_address=0x100)
+    result = flash_into(responder, arguments.hex, "--timeout", "3")
     check(result.returncode == 1 and "verification failed" in result.stderr
           and "short RST to GND twice" in result.stderr,
           "the verification failure was not reported: " + described(result))
@@ -133,18 +134,16 @@ def main():
     for name, (text, message) in wrong.items():
         path = work / "wrong.hex"
         path.write_text(text)
-        responder = standing(Avr109Responder())
-        result = flash(path, "--timeout", "3")
-        responder.close()
+        responder = Avr109Responder()
+        result = flash_into(responder, path, "--timeout", "3")
         check(result.returncode == 1 and message in result.stderr
               and "nothing was erased" in result.stderr and not responder.commands,
               f"{name}: not refused before anything was sent: " + described(result)
               + f"\ncommands: {responder.commands}")
 
-    responder = standing(Avr109Responder())
-    result = flash(arguments.hex, "--timeout", "3",
-                   environment=dict(env, PATH=str(work / "nothing")))
-    responder.close()
+    responder = Avr109Responder()
+    result = flash_into(responder, arguments.hex, "--timeout", "3",
+                        environment=dict(env, PATH=str(work / "nothing")))
     check(result.returncode == 1 and "avrdude not found on PATH" in result.stderr
           and "apt-get install avrdude" in result.stderr and not responder.commands,
           "a missing avrdude was not reported: " + described(result))
