@@ -18,10 +18,11 @@ constexpr std::array<UsbIds, 1> kHalfKayIds = {{{0x16C0, 0x0478}}};
 constexpr std::array<UsbIds, 1> kAtmelDfuIds = {{{0x03EB, 0x2FF4}}};
 
 constexpr std::array<BridgeBoard, 4> kBoards = {{
-    {"pro_micro", Bootloader::caterina, kCaterinaIds, 0x7000, "avrdude", "avrdude"},
-    {"leonardo", Bootloader::caterina, kCaterinaIds, 0x7000, "avrdude", "avrdude"},
-    {"teensy2", Bootloader::halfkay, kHalfKayIds, 0x7E00, "teensy_loader_cli", "teensy-loader-cli"},
-    {"dfu", Bootloader::dfu, kAtmelDfuIds, 0x7000, "dfu-programmer", "dfu-programmer"},
+    {"pro_micro", Bootloader::caterina, kCaterinaIds, 0x7000, "avrdude", "avrdude", true},
+    {"leonardo", Bootloader::caterina, kCaterinaIds, 0x7000, "avrdude", "avrdude", true},
+    {"teensy2", Bootloader::halfkay, kHalfKayIds, 0x7E00, "teensy_loader_cli", "teensy-loader-cli",
+     false},
+    {"dfu", Bootloader::dfu, kAtmelDfuIds, 0x7000, "dfu-programmer", "dfu-programmer", true},
 }};
 
 }  // namespace

@@ -25,6 +25,7 @@ struct BridgeBoard {
   std::uint32_t bootloader_start;  // byte address: the firmware must end below it
   std::string_view program;        // on PATH
   std::string_view package;        // the Debian package that has it
+  bool reads_back;                 // the program verifies what it wrote (HalfKay cannot)
 };
 
 std::span<const BridgeBoard> bridge_boards();

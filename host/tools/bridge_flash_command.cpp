@@ -108,7 +108,7 @@ std::optional<WaitingBootloader> reach_bootloader(const BridgeBoard& board,
   return waiting;
 }
 
-// The program runs, in steps: DFU needs erase, flash and launch as three calls.
+// The program runs, in steps: DFU needs erase, flash and start as three calls.
 std::vector<std::vector<std::string>> program_steps(const BridgeBoard& board,
                                                     const std::string& port,
                                                     const std::string& file) {
@@ -118,13 +118,14 @@ std::vector<std::vector<std::string>> program_steps(const BridgeBoard& board,
     case Bootloader::halfkay:
       return {{"--mcu=atmega32u4", "-w", "-v", file}};
     case Bootloader::dfu:
-      return {{"atmega32u4", "erase"}, {"atmega32u4", "flash", file}, {"atmega32u4", "launch"}};
+      return {{"atmega32u4", "erase"}, {"atmega32u4", "flash", file}, {"atmega32u4", "start"}};
   }
   return {};
 }
 
 bool verification_failed(const std::string& output) {
-  for (const char* sign : {"verification error", "mismatch", "Validating...FAIL", "not match"}) {
+  // avrdude's and dfu-programmer's words for a failed read-back.
+  for (const char* sign : {"verification error", "verification mismatch", "did not validate"}) {
     if (output.find(sign) != std::string::npos) return true;
   }
   return false;
@@ -208,7 +209,8 @@ int run_flash(const FlashOptions& options, const std::string& bridge_path) {
               << by_hand(board) << '\n';
     return kExitFailure;
   }
-  std::cout << "written and verified\n";
+  std::cout << (board.reads_back ? "written and verified\n"
+                                 : "written (HalfKay cannot read the flash back to verify it)\n");
   if (!wait_for_bridge(timeout_of(options))) {
     std::cerr << kName << "the bridge did not come back within "
               << seconds_text(options.timeout_seconds)

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,11 @@ struct BoardCase {
   bool caterina;          // boot key, then watchdog reset; otherwise a jump
   std::uint16_t address;  // Caterina's boot key address, or the bootloader's flash address
 };
+
+// Names the case in test listings by its board.
+void PrintTo(const BoardCase& board, std::ostream* out) {
+  *out << board.board;
+}
 
 constexpr BoardCase kBoards[] = {
     {"pro_micro", true, 0x0800},

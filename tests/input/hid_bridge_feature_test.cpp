@@ -1,5 +1,6 @@
 // The bridge's settings through feature report 0x42, byte-exact against the record layout of
-// protocol/bridge_settings.h, on a fake bridge that keeps what it is sent.
+// protocol/bridge_settings.h, and the bootloader request, feature report 0x43, on a fake bridge
+// that keeps what it is sent.
 #include "host/input/hid_bridge.h"
 
 #include <gtest/gtest.h>
@@ -88,6 +89,20 @@ TEST(HidBridge, ABadRecordOrNoAnswerIsAnErrorAndChangesNothing) {
   state->refuse_features = true;
   EXPECT_FALSE(read_bridge_settings(device, settings, error));
   EXPECT_NE(error.find("did not answer"), std::string::npos) << error;
+}
+
+// docs/bridge.md §6.1: report 0x43 carrying ASCII "boot".
+TEST(HidBridge, TheBootloaderRequestIsReport0x43WithTheMagicValue) {
+  auto state = std::make_shared<test::FakeDeviceState>();
+  test::FakeDevice device(state);
+  std::string error;
+  ASSERT_TRUE(request_bridge_bootloader(device, error)) << error;
+  ASSERT_EQ(state->sent_features.size(), 1u);
+  EXPECT_EQ(state->sent_features[0], (Bytes{0x43, 'b', 'o', 'o', 't'}));
+
+  state->refuse_features = true;
+  EXPECT_FALSE(request_bridge_bootloader(device, error));
+  EXPECT_NE(error.find("0x43"), std::string::npos) << error;
 }
 
 TEST(HidBridge, BridgesAreFoundBySerialNumber) {
