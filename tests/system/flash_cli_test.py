@@ -8,7 +8,9 @@ command's own invocation, and the responder's flash must then equal the .hex byt
 write cut off halfway is reported and a second run succeeds; a byte stored wrong is a
 verification failure; a wrong file, a missing avrdude and a missing bootloader are refused
 before anything is erased. No bridge is there to come back, so each good write ends with the
-command saying so."""
+command saying so. `bridge bootloader` finds each board's bootloader waiting in the same tree,
+and for HalfKay and the DFU bootloader, which only a USB device can stand in for, programs of
+the same names on PATH log what the command runs."""
 import argparse
 import os
 import pathlib
@@ -148,11 +150,59 @@ def main():
           and "apt-get install avrdude" in result.stderr and not responder.commands,
           "a missing avrdude was not reported: " + described(result))
 
+    def ballmouse(*words, environment=env):
+        return subprocess.run([arguments.ballmouse, "bridge", *map(str, words)],
+                              capture_output=True, text=True, env=environment, timeout=120)
+
+    result = ballmouse("bootloader", "--board", "leonardo")
+    check(result.returncode == 0
+          and f"Caterina is already waiting at {port} (USB device 1-2)" in result.stdout,
+          "bridge bootloader did not find the waiting Caterina: " + described(result))
+
+    # HalfKay and the DFU bootloader are USB devices their programs find themselves; what the
+    # command runs is shown by a program of the same name on PATH that logs its arguments (the
+    # real ones need a USB device, which no pty can stand in for).
+    programs = work / "programs"
+    programs.mkdir()
+    calls = work / "calls"
+    for name in ("teensy_loader_cli", "dfu-programmer"):
+        script = programs / name
+        script.write_text(f'#!/bin/sh\necho "$(basename "$0") $*" >> {calls}\n')
+        script.chmod(0o755)
+    with_programs = dict(env, PATH=f"{programs}:/usr/bin:/bin")
+    loaders = {
+        "teensy2": ("1-3", "16c0", "0478", "HalfKay",
+                    [f"teensy_loader_cli --mcu=atmega32u4 -w -v {arguments.hex}"],
+                    "HalfKay cannot read the flash back"),
+        "dfu": ("1-4", "03eb", "2ff4", "the factory DFU bootloader",
+                ["dfu-programmer atmega32u4 erase",
+                 f"dfu-programmer atmega32u4 flash {arguments.hex}",
+                 "dfu-programmer atmega32u4 start"], "written and verified"),
+    }
+    for board, (device, vendor, product, name, expected_calls, written) in loaders.items():
+        (usb / device).mkdir()
+        (usb / device / "idVendor").write_text(vendor + "\n")
+        (usb / device / "idProduct").write_text(product + "\n")
+        result = ballmouse("bootloader", "--board", board)
+        check(result.returncode == 0
+              and f"{name} is already waiting at USB device {device}" in result.stdout,
+              f"bridge bootloader did not find {name}: " + described(result))
+        calls.unlink(missing_ok=True)
+        result = ballmouse("flash", arguments.hex, "--board", board, "--timeout", "1",
+                           environment=with_programs)
+        logged = calls.read_text().splitlines() if calls.exists() else []
+        check(logged == expected_calls and written in result.stdout,
+              f"{board}: ran {logged}, not {expected_calls}: " + described(result))
+        shutil.rmtree(usb / device)
+
     shutil.rmtree(usb / "1-2")
     result = flash(arguments.hex, "--timeout", "3")
     check(result.returncode == 1 and "no ballmouse bridge found" in result.stderr
           and "nor is Caterina waiting" in result.stderr,
           "no bridge and no bootloader was not reported: " + described(result))
+    result = ballmouse("bootloader")
+    check(result.returncode == 1 and "nor is Caterina waiting" in result.stderr,
+          "bridge bootloader without a bridge was not reported: " + described(result))
 
     shutil.rmtree(work)
     check.finish()
