@@ -17,12 +17,22 @@ constexpr std::array<UsbIds, 5> kCaterinaIds = {{
 constexpr std::array<UsbIds, 1> kHalfKayIds = {{{0x16C0, 0x0478}}};
 constexpr std::array<UsbIds, 1> kAtmelDfuIds = {{{0x03EB, 0x2FF4}}};
 
+constexpr std::string_view kCaterinaByHand =
+    "enter Caterina by hand: short RST to GND twice within a second (Leonardo: press reset "
+    "twice), and run this command again within 8 s";
+
 constexpr std::array<BridgeBoard, 4> kBoards = {{
-    {"pro_micro", Bootloader::caterina, kCaterinaIds, 0x7000, "avrdude", "avrdude", true},
-    {"leonardo", Bootloader::caterina, kCaterinaIds, 0x7000, "avrdude", "avrdude", true},
-    {"teensy2", Bootloader::halfkay, kHalfKayIds, 0x7E00, "teensy_loader_cli", "teensy-loader-cli",
-     false},
-    {"dfu", Bootloader::dfu, kAtmelDfuIds, 0x7000, "dfu-programmer", "dfu-programmer", true},
+    {"pro_micro", Bootloader::caterina, "Caterina", kCaterinaByHand, kCaterinaIds, 0x7000,
+     "avrdude", "avrdude", true},
+    {"leonardo", Bootloader::caterina, "Caterina", kCaterinaByHand, kCaterinaIds, 0x7000, "avrdude",
+     "avrdude", true},
+    {"teensy2", Bootloader::halfkay, "HalfKay",
+     "enter HalfKay by hand: press the Teensy's button, then run this command again", kHalfKayIds,
+     0x7E00, "teensy_loader_cli", "teensy-loader-cli", false},
+    {"dfu", Bootloader::dfu, "the factory DFU bootloader",
+     "enter the DFU bootloader by hand: hold HWB low while you reset the chip, then run this "
+     "command again",
+     kAtmelDfuIds, 0x7000, "dfu-programmer", "dfu-programmer", true},
 }};
 
 }  // namespace
@@ -36,27 +46,6 @@ const BridgeBoard* find_bridge_board(std::string_view name) {
     if (board.name == name) return &board;
   }
   return nullptr;
-}
-
-std::string bridge_board_names() {
-  std::string names;
-  for (const BridgeBoard& board : kBoards) {
-    if (!names.empty()) names += '|';
-    names += board.name;
-  }
-  return names;
-}
-
-std::string_view bootloader_name(Bootloader bootloader) {
-  switch (bootloader) {
-    case Bootloader::caterina:
-      return "Caterina";
-    case Bootloader::halfkay:
-      return "HalfKay";
-    case Bootloader::dfu:
-      return "the factory DFU bootloader";
-  }
-  return "?";
 }
 
 }  // namespace ballmouse

@@ -4,9 +4,7 @@
 #pragma once
 
 #include <cstdint>
-#include <optional>
 #include <span>
-#include <string>
 #include <string_view>
 
 namespace ballmouse {
@@ -21,6 +19,8 @@ struct UsbIds {
 struct BridgeBoard {
   std::string_view name;
   Bootloader bootloader;
+  std::string_view bootloader_name;
+  std::string_view by_hand;  // how a user starts the bootloader without the bridge's help
   std::span<const UsbIds> bootloader_ids;
   std::uint32_t bootloader_start;  // byte address: the firmware must end below it
   std::string_view program;        // on PATH
@@ -30,7 +30,5 @@ struct BridgeBoard {
 
 std::span<const BridgeBoard> bridge_boards();
 const BridgeBoard* find_bridge_board(std::string_view name);
-std::string bridge_board_names();  // "pro_micro|leonardo|..."
-std::string_view bootloader_name(Bootloader bootloader);
 
 }  // namespace ballmouse

@@ -58,7 +58,7 @@ int run_bridge(BridgeAction action, const BridgeOptions& options) {
     BridgeSettings trial = default_bridge_settings();
     std::string error;
     if (!input::set_bridge_setting(trial, options.key, options.value, error)) {
-      std::cerr << kName << error << '\n';
+      std::cerr << kBridgePrefix << error << '\n';
       return kExitUsage;
     }
   }
@@ -70,7 +70,7 @@ int run_bridge(BridgeAction action, const BridgeOptions& options) {
   std::string error;
   BridgeSettings current = default_bridge_settings();
   if (action != BridgeAction::reset && !input::read_bridge_settings(*device, current, error)) {
-    std::cerr << kName << entry.path << ": " << error << '\n';
+    std::cerr << kBridgePrefix << entry.path << ": " << error << '\n';
     return kExitFailure;
   }
   if (action == BridgeAction::get) {
@@ -82,12 +82,12 @@ int run_bridge(BridgeAction action, const BridgeOptions& options) {
   if (action == BridgeAction::set) {
     wanted = current;
     if (!input::set_bridge_setting(wanted, options.key, options.value, error)) {
-      std::cerr << kName << error << '\n';
+      std::cerr << kBridgePrefix << error << '\n';
       return kExitFailure;
     }
   }
   if (!input::write_bridge_settings(*device, wanted, error)) {
-    std::cerr << kName << entry.path << ": " << error << '\n';
+    std::cerr << kBridgePrefix << entry.path << ": " << error << '\n';
     return kExitFailure;
   }
   if (!same_usb_id(current, wanted) || action == BridgeAction::reset) {
@@ -100,11 +100,13 @@ int run_bridge(BridgeAction action, const BridgeOptions& options) {
   }
   BridgeSettings stored = current;
   if (!input::read_bridge_settings(*device, stored, error)) {
-    std::cerr << kName << entry.path << ": written, but reading back failed: " << error << '\n';
+    std::cerr << kBridgePrefix << entry.path << ": written, but reading back failed: " << error
+              << '\n';
     return 1;
   }
   if (input::format_bridge_settings(stored) != input::format_bridge_settings(wanted)) {
-    std::cerr << kName << entry.path << ": the bridge kept other settings than those written\n";
+    std::cerr << kBridgePrefix << entry.path
+              << ": the bridge kept other settings than those written\n";
     print_settings(stored, false);
     return 1;
   }

@@ -49,21 +49,6 @@ std::chrono::milliseconds timeout_of(const FlashOptions& options) {
   return std::chrono::milliseconds(static_cast<long long>(options.timeout_seconds * 1000));
 }
 
-// How to start the bootloader by hand, for when the request cannot be made or has failed.
-std::string by_hand(const BridgeBoard& board) {
-  switch (board.bootloader) {
-    case Bootloader::caterina:
-      return "enter Caterina by hand: short RST to GND twice within a second (Leonardo: press "
-             "reset twice), and run this command again within 8 s";
-    case Bootloader::halfkay:
-      return "enter HalfKay by hand: press the Teensy's button, then run this command again";
-    case Bootloader::dfu:
-      return "enter the DFU bootloader by hand: hold HWB low while you reset the chip, then run "
-             "this command again";
-  }
-  return {};
-}
-
 std::string where(const WaitingBootloader& waiting) {
   return waiting.port.empty() ? "USB device " + waiting.usb_device
                               : waiting.port + " (USB device " + waiting.usb_device + ")";
@@ -74,37 +59,36 @@ std::optional<WaitingBootloader> reach_bootloader(const BridgeBoard& board,
                                                   const std::string& bridge_path,
                                                   std::chrono::milliseconds timeout) {
   if (auto waiting = find_waiting_bootloader(board)) {
-    std::cout << bootloader_name(board.bootloader) << " is already waiting at " << where(*waiting)
-              << '\n';
+    std::cout << board.bootloader_name << " is already waiting at " << where(*waiting) << '\n';
     return waiting;
   }
   const std::unique_ptr<input::HidBackend> backend = input::make_hidapi_backend();
   input::HidDeviceEntry entry;
   const std::unique_ptr<input::HidDevice> device = open_bridge(*backend, bridge_path, entry);
   if (!device) {
-    std::cerr << kName << "nor is " << bootloader_name(board.bootloader)
-              << " waiting; to flash a bridge without firmware, " << by_hand(board) << '\n';
+    std::cerr << kBridgePrefix << "nor is " << board.bootloader_name
+              << " waiting; to flash a bridge without firmware, " << board.by_hand << '\n';
     return std::nullopt;
   }
   std::string error;
   if (!input::request_bridge_bootloader(*device, error)) {
-    std::cerr << kName << entry.path << ": " << error << "; " << by_hand(board) << '\n';
+    std::cerr << kBridgePrefix << entry.path << ": " << error << "; " << board.by_hand << '\n';
     return std::nullopt;
   }
-  std::cout << "asked the bridge at " << entry.path << " to enter "
-            << bootloader_name(board.bootloader) << '\n';
+  std::cout << "asked the bridge at " << entry.path << " to enter " << board.bootloader_name
+            << '\n';
   auto waiting = wait_for_bootloader(board, timeout);
   if (!waiting) {
     std::ostringstream ids;
     for (const UsbIds& id : board.bootloader_ids)
       ids << ' ' << input::vendor_product_text(id.vendor, id.product);
-    std::cerr << kName << bootloader_name(board.bootloader) << " did not appear within "
+    std::cerr << kBridgePrefix << board.bootloader_name << " did not appear within "
               << seconds_text(std::chrono::duration<double>(timeout).count())
               << " (looked for USB IDs" << ids.str() << "); is --board " << board.name
-              << " right? Otherwise " << by_hand(board) << '\n';
+              << " right? Otherwise " << board.by_hand << '\n';
     return std::nullopt;
   }
-  std::cout << bootloader_name(board.bootloader) << " is waiting at " << where(*waiting) << '\n';
+  std::cout << board.bootloader_name << " is waiting at " << where(*waiting) << '\n';
   return waiting;
 }
 
@@ -162,20 +146,21 @@ int run_bootloader(const FlashOptions& options, const std::string& bridge_path) 
 int run_flash(const FlashOptions& options, const std::string& bridge_path) {
   const BridgeBoard& board = *find_bridge_board(options.board);
   if (!options.port.empty() && board.bootloader != Bootloader::caterina) {
-    std::cerr << kName << "--port names Caterina's serial port; " << board.name << " has "
-              << bootloader_name(board.bootloader) << ", which is found on USB\n";
+    std::cerr << kBridgePrefix << "--port names Caterina's serial port; " << board.name << " has "
+              << board.bootloader_name << ", which is found on USB\n";
     return kExitUsage;
   }
   FlashImage image;
   std::string error;
   if (!read_flash_image(options.file, board.bootloader_start, image, error)) {
-    std::cerr << kName << error << "; nothing was erased\n";
+    std::cerr << kBridgePrefix << error << "; nothing was erased\n";
     return kExitFailure;
   }
   const auto program = find_program(std::string(board.program));
   if (!program) {
-    std::cerr << kName << board.program << " not found on PATH: install Debian's " << board.package
-              << " (apt-get install " << board.package << "); nothing was erased\n";
+    std::cerr << kBridgePrefix << board.program << " not found on PATH: install Debian's "
+              << board.package << " (apt-get install " << board.package
+              << "); nothing was erased\n";
     return kExitFailure;
   }
 
@@ -202,28 +187,35 @@ int run_flash(const FlashOptions& options, const std::string& bridge_path) {
     } else if (verification_failed(result.output)) {
       what = "verification failed: the flash does not hold the file";
     }
-    std::cerr << kName << what
+    std::cerr << kBridgePrefix << what
               << ". The bridge may hold no working firmware now; the bootloader then stays "
                  "until it is written again, so run this command again. If it does not find "
                  "the bootloader, "
-              << by_hand(board) << '\n';
+              << board.by_hand << '\n';
     return kExitFailure;
   }
   std::cout << (board.reads_back ? "written and verified\n"
                                  : "written (HalfKay cannot read the flash back to verify it)\n");
   if (!wait_for_bridge(timeout_of(options))) {
-    std::cerr << kName << "the bridge did not come back within "
+    std::cerr << kBridgePrefix << "the bridge did not come back within "
               << seconds_text(options.timeout_seconds)
-              << "; unplug it and plug it in again. If it still does not show up, "
-              << by_hand(board) << '\n';
+              << "; unplug it and plug it in again. If it still does not show up, " << board.by_hand
+              << '\n';
     return kExitFailure;
   }
   return kExitSuccess;
 }
 
+std::vector<std::string> board_names() {
+  std::vector<std::string> names;
+  for (const BridgeBoard& board : bridge_boards())
+    names.emplace_back(board.name);
+  return names;
+}
+
 void add_common_options(CLI::App& command, FlashOptions& options) {
   command.add_option("--board", options.board, "The board, whose bootloader is used")
-      ->check(CLI::IsMember({"pro_micro", "leonardo", "teensy2", "dfu"}))
+      ->check(CLI::IsMember(board_names()))
       ->capture_default_str();
   command
       .add_option("--timeout", options.timeout_seconds,

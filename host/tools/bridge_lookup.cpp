@@ -17,13 +17,13 @@ std::unique_ptr<input::HidDevice> open_bridge(input::HidBackend& backend, const 
     std::erase_if(bridges, [&path](const auto& entry) { return entry.path != path; });
   }
   if (bridges.empty()) {
-    std::cerr << kName << "no ballmouse bridge found" << (path.empty() ? "" : " at " + path)
+    std::cerr << kBridgePrefix << "no ballmouse bridge found" << (path.empty() ? "" : " at " + path)
               << " (a bridge's USB serial number starts with \"ballmouse\"; `ballmouse devices` "
                  "lists what is there)\n";
     return nullptr;
   }
   if (bridges.size() > 1) {
-    std::cerr << kName << "several bridges; choose one with --path:\n";
+    std::cerr << kBridgePrefix << "several bridges; choose one with --path:\n";
     for (const input::HidDeviceEntry& entry : bridges) {
       std::cerr << "  " << entry.path << "  serial " << entry.serial_number << '\n';
     }
@@ -31,7 +31,7 @@ std::unique_ptr<input::HidDevice> open_bridge(input::HidBackend& backend, const 
   }
   chosen = bridges.front();
   input::HidOpenResult opened = backend.open(chosen.path);
-  if (!opened.device) std::cerr << kName << chosen.path << ": " << opened.message << '\n';
+  if (!opened.device) std::cerr << kBridgePrefix << chosen.path << ": " << opened.message << '\n';
   return std::move(opened.device);
 }
 

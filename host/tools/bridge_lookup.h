@@ -9,7 +9,8 @@
 
 namespace ballmouse {
 
-inline constexpr const char* kName = "ballmouse bridge: ";
+// What the `bridge` verbs start their messages with.
+inline constexpr const char* kBridgePrefix = "ballmouse bridge: ";
 
 // The bridge, opened, with its entry in `chosen`; nullptr after saying why not on stderr.
 std::unique_ptr<input::HidDevice> open_bridge(input::HidBackend& backend, const std::string& path,
