@@ -5,6 +5,10 @@ if(BALLMOUSE_GUI)
   add_subdirectory(ui)
 endif()
 
+# Blocks of 8 MiB or more in huge pages (large_allocations.cpp): objects, so that the sculptor
+# and the benchmarks that time it link them, and no library imposes them on its users.
+add_library(ballmouse_large_allocations OBJECT ${CMAKE_CURRENT_SOURCE_DIR}/large_allocations.cpp)
+
 # The command line and the headless path build everywhere; the window's sources only with
 # BALLMOUSE_GUI, and without it no_window.cpp says so to whoever asks for the window.
 set(BALLMOUSE_SCULPT_HEADLESS_SOURCES
@@ -12,12 +16,13 @@ set(BALLMOUSE_SCULPT_HEADLESS_SOURCES
     ${CMAKE_CURRENT_SOURCE_DIR}/sculptor_options.cpp)
 file(GLOB BALLMOUSE_SCULPT_GUI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM BALLMOUSE_SCULPT_GUI_SOURCES ${BALLMOUSE_SCULPT_HEADLESS_SOURCES}
-     ${CMAKE_CURRENT_SOURCE_DIR}/no_window.cpp)
+     ${CMAKE_CURRENT_SOURCE_DIR}/no_window.cpp ${CMAKE_CURRENT_SOURCE_DIR}/large_allocations.cpp)
 
 if(NOT BALLMOUSE_GUI)
   add_executable(ballmouse-sculpt ${BALLMOUSE_SCULPT_HEADLESS_SOURCES}
                                   ${CMAKE_CURRENT_SOURCE_DIR}/no_window.cpp)
-  target_link_libraries(ballmouse-sculpt PRIVATE ballmouse_sculpt ballmouse_input ballmouse_cli)
+  target_link_libraries(ballmouse-sculpt PRIVATE ballmouse_sculpt ballmouse_input ballmouse_cli
+                                                 ballmouse_large_allocations)
   return()
 endif()
 
@@ -45,4 +50,4 @@ target_link_libraries(ballmouse_sculptor
   PRIVATE PkgConfig::HIDAPI glfw PkgConfig::EPOXY PkgConfig::IMGUI Threads::Threads)
 
 add_executable(ballmouse-sculpt ${BALLMOUSE_SCULPT_HEADLESS_SOURCES})
-target_link_libraries(ballmouse-sculpt PRIVATE ballmouse_sculptor)
+target_link_libraries(ballmouse-sculpt PRIVATE ballmouse_sculptor ballmouse_large_allocations)
