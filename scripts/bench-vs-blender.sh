@@ -2,8 +2,8 @@
 # Side by side with Debian's Blender, in one run: a proportional-editing translate (SMOOTH) on a
 # 655,362-vertex icosphere at 10 % and 100 % reach against our begin + update + commit, and
 # binary PLY and STL import and export of a 1M-triangle mesh. Each step is timed inside its own
-# program around the step only; the table gives the median of --repeat runs, the ratio
-# (Blender / ours), the goal, and the machine's load when the pair ran.
+# program around the step only; the table gives the medians of --repeat runs (wall clock and CPU
+# time), the ratios (Blender / ours), the goal, and the machine's load when the pair ran.
 #
 #   scripts/bench-vs-blender.sh [--install] [--repeat N]
 #     --install   install Debian's blender (apt-get, as root) when it is missing
@@ -70,8 +70,10 @@ load() {
 ours make "$work/sphere.ply"
 ours make "$work/sphere.stl"
 
-printf '%-20s %11s %9s %8s %5s %17s  %s\n' step "Blender ms" "ours ms" ratio goal \
-  "count (B / ours)" "load (1, 5, 15 min) before -> after"
+# The CPU columns are the processes' CPU time, which a loaded machine stretches less than the
+# wall clock.
+printf '%-19s %10s %8s %6s %10s %8s %6s %4s %17s  %s\n' step "Blender ms" "ours ms" ratio \
+  "Blender cpu" "ours cpu" ratio goal "count (B / ours)" "load (1, 5, 15 min) before -> after"
 # Each row: a label, the goal, then the step and its arguments as both programs take them.
 compare() {
   local label=$1 goal=$2
@@ -80,10 +82,11 @@ compare() {
   before=$(load)
   blender=$(theirs "$@")
   ballmouse=$(ours "$@")
-  read -r _ _ blender_median _ blender_count <<<"$blender"
-  read -r _ _ ours_median _ ours_count <<<"$ballmouse"
-  printf '%-20s %11s %9s %7.1fx %5s %17s  %s -> %s\n' "$label" "$blender_median" "$ours_median" \
-    "$(awk "BEGIN { print $blender_median / $ours_median }")" "$goal" \
+  read -r _ _ blender_median _ blender_count blender_cpu <<<"$blender"
+  read -r _ _ ours_median _ ours_count ours_cpu <<<"$ballmouse"
+  printf '%-19s %10s %8s %5.1fx %10s %8s %5.1fx %4s %17s  %s -> %s\n' "$label" \
+    "$blender_median" "$ours_median" "$(awk "BEGIN { print $blender_median / $ours_median }")" \
+    "$blender_cpu" "$ours_cpu" "$(awk "BEGIN { print $blender_cpu / $ours_cpu }")" "$goal" \
     "$blender_count / $ours_count" "$before" "$(load)"
 }
 

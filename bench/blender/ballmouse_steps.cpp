@@ -1,7 +1,8 @@
 // Our half of scripts/bench-vs-blender.sh: the same steps blender_steps.py times inside Blender,
 // timed around the step only, through the session a user drives (commands, as a replay sends
-// them). Each line printed is "STEP MIN MEDIAN MAX COUNT" in milliseconds, COUNT being the
-// vertices moved or the triangles read or written.
+// them). Each line printed is "STEP MIN MEDIAN MAX COUNT CPU": wall-clock milliseconds, the
+// vertices moved or the triangles read or written, and the median of the process's CPU time in
+// milliseconds (which a loaded machine stretches less).
 //
 //   ballmouse_steps deform REACH REPEAT  655,362-vertex icosphere (level 8), smooth falloff, the
 //                                        vertices within REACH (a fraction of the surface) of
@@ -14,6 +15,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <functional>
 #include <string>
@@ -39,21 +41,33 @@ void run(Session& session, const std::string& name, nlohmann::json arguments) {
   if (result.kind != ApplyResult::Kind::done) fail("cmd " + name + ": " + result.message);
 }
 
-void report(const char* step, std::vector<double> milliseconds, size_t count) {
-  std::sort(milliseconds.begin(), milliseconds.end());
-  std::printf("%s %.2f %.2f %.2f %zu\n", step, milliseconds.front(),
-              milliseconds[milliseconds.size() / 2], milliseconds.back(), count);
+struct Times {
+  std::vector<double> wall;  // milliseconds
+  std::vector<double> cpu;
+};
+
+double median(std::vector<double>& values) {
+  std::sort(values.begin(), values.end());
+  return values[values.size() / 2];
 }
 
-std::vector<double> time_each(int repeat, const std::function<void(int)>& step) {
-  std::vector<double> milliseconds;
+void report(const char* step, Times times, size_t count) {
+  const double wall = median(times.wall);
+  std::printf("%s %.2f %.2f %.2f %zu %.2f\n", step, times.wall.front(), wall, times.wall.back(),
+              count, median(times.cpu));
+}
+
+Times time_each(int repeat, const std::function<void(int)>& step) {
+  Times times;
   for (int i = 0; i < repeat; ++i) {
+    const std::clock_t cpu_start = std::clock();
     const auto start = std::chrono::steady_clock::now();
     step(i);
     const std::chrono::duration<double, std::milli> took = std::chrono::steady_clock::now() - start;
-    milliseconds.push_back(took.count());
+    times.wall.push_back(took.count());
+    times.cpu.push_back(1e3 * static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC);
   }
-  return milliseconds;
+  return times;
 }
 
 // On a sphere of radius r the points within chord distance 2 r sqrt(f) of a point cover the
@@ -74,11 +88,11 @@ void deform(double reach, int repeat) {
     if ((mesh.point(vertex) - top).norm() <= size) within.push_back(vertex.idx());
   const size_t moved = within.size();
   run(session, "select", {{"vertices", std::move(within)}});
-  const auto milliseconds = time_each(repeat, [&](int i) {
+  const Times times = time_each(repeat, [&](int i) {
     session.deform(apex, glm::dvec3(0.0, 0.0, i % 2 == 0 ? 0.05 : -0.05));
     session.commit_deformation();
   });
-  report(reach >= 1.0 ? "deform-all" : "deform-part", milliseconds, moved);
+  report(reach >= 1.0 ? "deform-all" : "deform-part", times, moved);
 }
 
 void make(const std::filesystem::path& path) {
@@ -89,12 +103,12 @@ void make(const std::filesystem::path& path) {
 
 void import(const std::filesystem::path& path, int repeat) {
   size_t triangles = 0;
-  const auto milliseconds = time_each(repeat, [&](int) {
+  const Times times = time_each(repeat, [&](int) {
     Session session;
     run(session, "load", {{"path", path.string()}});
     triangles = session.mesh().n_faces();
   });
-  report("import", milliseconds, triangles);
+  report("import", times, triangles);
 }
 
 void export_copies(const std::filesystem::path& path, int repeat) {
@@ -102,10 +116,10 @@ void export_copies(const std::filesystem::path& path, int repeat) {
   run(session, "load", {{"path", path.string()}});
   std::filesystem::path copy = path;
   copy.replace_filename("ours-export-" + path.filename().string());
-  const auto milliseconds = time_each(repeat, [&](int) {
+  const Times times = time_each(repeat, [&](int) {
     run(session, "save", {{"path", copy.string()}});
   });
-  report("export", milliseconds, session.mesh().n_faces());
+  report("export", times, session.mesh().n_faces());
 }
 
 int number(const char* text, const char* what) {

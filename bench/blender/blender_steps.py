@@ -1,5 +1,6 @@
 # Blender's half of scripts/bench-vs-blender.sh, the same steps as ballmouse_steps with the same
-# output: "STEP MIN MEDIAN MAX COUNT" in milliseconds, timed around the operator only.
+# output: "STEP MIN MEDIAN MAX COUNT CPU" (wall-clock milliseconds, vertices moved or triangles
+# read or written, the median of the process's CPU milliseconds), timed around the operator only.
 #
 #   blender -b --factory-startup --python-exit-code 1 --python blender_steps.py -- STEP ...
 #     deform REACH REPEAT  655,362-vertex icosphere (subdivisions=9), the top vertex selected,
@@ -23,19 +24,21 @@ def fail(message):
     sys.exit(1)
 
 
-def report(step, milliseconds, count):
-    milliseconds.sort()
-    print("%s %.2f %.2f %.2f %d" % (step, milliseconds[0], milliseconds[len(milliseconds) // 2],
-                                    milliseconds[-1], count))
+def report(step, times, count):
+    wall, cpu = sorted(times[0]), sorted(times[1])
+    print("%s %.2f %.2f %.2f %d %.2f" % (step, wall[0], wall[len(wall) // 2], wall[-1], count,
+                                         cpu[len(cpu) // 2]))
 
 
 def time_each(repeat, step):
-    milliseconds = []
+    wall, cpu = [], []
     for i in range(repeat):
+        cpu_start = time.process_time()
         start = time.perf_counter()
         step(i)
-        milliseconds.append(1000.0 * (time.perf_counter() - start))
-    return milliseconds
+        wall.append(1000.0 * (time.perf_counter() - start))
+        cpu.append(1000.0 * (time.process_time() - cpu_start))
+    return wall, cpu
 
 
 def empty_scene():
@@ -76,11 +79,11 @@ def deform(reach, repeat):
 
     rest = top.co.z
     apex = top.index
-    milliseconds = time_each(repeat, translate)
+    times = time_each(repeat, translate)
     moved_by = bmesh.from_edit_mesh(obj.data).verts[apex].co.z - rest
     if abs(moved_by - (0.05 if repeat % 2 == 1 else 0.0)) > 1e-4:
         fail("the translates moved the selected vertex by %g" % moved_by)
-    report("deform-all" if reach >= 1.0 else "deform-part", milliseconds, moved)
+    report("deform-all" if reach >= 1.0 else "deform-part", times, moved)
 
 
 def import_operator(path):
@@ -106,8 +109,8 @@ def import_file(path, repeat):
         empty_scene()
         operator()
 
-    milliseconds = time_each(repeat, load)
-    report("import", milliseconds, triangles(bpy.context.selected_objects[0]))
+    times = time_each(repeat, load)
+    report("import", times, triangles(bpy.context.selected_objects[0]))
 
 
 def export_file(path, repeat):
@@ -117,8 +120,8 @@ def export_file(path, repeat):
     bpy.context.view_layer.objects.active = obj
     copy = os.path.join(os.path.dirname(path), "blender-export-" + os.path.basename(path))
     operator = export_operator(copy)
-    milliseconds = time_each(repeat, lambda _: operator())
-    report("export", milliseconds, triangles(obj))
+    times = time_each(repeat, lambda _: operator())
+    report("export", times, triangles(obj))
 
 
 def main(arguments):
