@@ -33,7 +33,8 @@ done
 if ! command -v blender >/dev/null; then
   if ! $install; then
     echo "bench-vs-blender: blender is not installed; run scripts/bench-vs-blender.sh --install" \
-      "(as root: apt-get install blender, about 400 MB)" >&2
+      "(as root: apt-get install blender; with its dependencies about 180 MB to fetch and" \
+      "660 MB on disk)" >&2
     exit 1
   fi
   if [ "$(id -u)" -ne 0 ]; then

@@ -17,6 +17,16 @@ bool finite(const Point& p) {
   return std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]);
 }
 
+// Triangles ahead whose hash slots are fetched while this one is welded.
+constexpr uint32_t kLookahead = 8;
+
+Point corner(const char* triangle, int k) {
+  const char* at = triangle + 12 + 12 * k;
+  return Point(read_scalar<float>(at, ByteOrder::little),
+               read_scalar<float>(at + 4, ByteOrder::little),
+               read_scalar<float>(at + 8, ByteOrder::little));
+}
+
 std::string read_binary(std::string_view text, MeshArrays& arrays) {
   const uint32_t count = read_scalar<uint32_t>(text.data() + 80, ByteOrder::little);
   arrays.face_offsets.reserve(static_cast<size_t>(count) + 1);
@@ -25,12 +35,12 @@ std::string read_binary(std::string_view text, MeshArrays& arrays) {
   VertexWelder welder(arrays.points, count / 2 + 3);
   const char* triangle = text.data() + kBinaryHeaderBytes;
   for (uint32_t t = 0; t < count; ++t, triangle += kBinaryTriangleBytes) {
+    if (t + kLookahead < count)
+      for (int k = 0; k < 3; ++k)
+        welder.prefetch(corner(triangle + kLookahead * kBinaryTriangleBytes, k));
     uint32_t corners[3];
     for (int k = 0; k < 3; ++k) {
-      const char* at = triangle + 12 + 12 * k;
-      const Point p(read_scalar<float>(at, ByteOrder::little),
-                    read_scalar<float>(at + 4, ByteOrder::little),
-                    read_scalar<float>(at + 8, ByteOrder::little));
+      const Point p = corner(triangle, k);
       if (!finite(p))
         return "triangle " + std::to_string(t) + " has a corner that is not a finite number";
       corners[k] = welder.vertex_at(p);

@@ -33,6 +33,7 @@ bool same(const Point& a, const Point& b) {
 }  // namespace
 
 VertexWelder::VertexWelder(std::vector<Point>& points, size_t expected_vertices) : points_(points) {
+  points_.reserve(expected_vertices);
   const size_t capacity = std::bit_ceil(std::max<size_t>(16, 2 * expected_vertices));
   slots_.assign(capacity, kEmpty);
   mask_ = capacity - 1;
@@ -49,6 +50,10 @@ uint32_t VertexWelder::vertex_at(const Point& p) {
   points_.push_back(p);
   slots_[slot] = index;
   return index;
+}
+
+void VertexWelder::prefetch(const Point& p) const {
+  __builtin_prefetch(&slots_[hash_of(p) & mask_]);
 }
 
 void VertexWelder::grow() {

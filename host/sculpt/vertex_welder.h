@@ -18,6 +18,9 @@ class VertexWelder {
   // The vertex at p (-0 and +0 are the same coordinate), added if it is new.
   uint32_t vertex_at(const Point& p);
 
+  // Starts loading p's first hash slot, for a vertex_at(p) a little later.
+  void prefetch(const Point& p) const;
+
  private:
   void grow();
 
