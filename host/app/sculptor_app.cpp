@@ -62,7 +62,7 @@ int SculptorApp::run() {
     last_frame_ = Clock::now();
     timing_.frame_started(last_frame_);
     const uint64_t revision = document_.revision();
-    route_input();
+    route_window_input();
     play_replay();
     sync_viewport();
     if (autosave_ && !restore_offered_)
@@ -204,14 +204,20 @@ void SculptorApp::wait_for_input() {
     glfwPollEvents();
 }
 
-void SculptorApp::route_input() {
+void SculptorApp::route_window_input() {
   std::vector<sculpt::SessionEvent> events;
   std::vector<WindowInput> inputs;
   key_presses_.clear();
   window_input_arrived_ = window_input_.take(inputs, key_presses_);
   for (const WindowInput& input : inputs)
     pointer_.route(input, ui_takes_mouse_at, document_.session(), events);
+  // While a replay plays, the log alone drives the document, so that it ends as the log does.
+  if (replaying()) return;
+  for (const sculpt::SessionEvent& event : events)
+    apply_and_report(event);
+}
 
+void SculptorApp::route_device_input() {
   std::vector<input::InputEvent> arrived;
   if (device_) device_->take(arrived);
   // The held values of another document (a replay's, a restored session's) are not this device's.
@@ -219,6 +225,7 @@ void SculptorApp::route_input() {
     motion_clock_.reset();
     motion_clock_generation_ = document_.generation();
   }
+  std::vector<sculpt::SessionEvent> events;
   std::vector<Clock::time_point> motion_arrivals;
   for (const input::InputEvent& event : arrived) {
     const size_t before = events.size();
@@ -226,8 +233,7 @@ void SculptorApp::route_input() {
     if (event.kind == input::InputEvent::Kind::motion && events.size() > before)
       motion_arrivals.push_back(event.time);
   }
-  // While a replay plays, the log alone drives the document, so that it ends as the log does;
-  // the device's packets meanwhile time nothing the document holds.
+  // The device's packets time nothing a replayed document holds.
   if (replaying()) {
     motion_clock_.reset();
     return;
@@ -297,6 +303,9 @@ void SculptorApp::draw_frame() {
   RestoreChoice choice = RestoreChoice::undecided;
   if (restore_offered_) choice = draw_restore_offer(recovery_.directory());
   imgui_->end_frame();
+  // The device is read after the interface is laid out, as late as possible before the 3D view
+  // is drawn, so that this frame shows every packet that arrived while the frame was built.
+  route_device_input();
 
   const WindowSize framebuffer = window_.framebuffer_size();
   if (pending_screenshot_) {

@@ -56,7 +56,9 @@ class SculptorApp {
   void open_recovery();
   bool start_document(std::string& error);
   void wait_for_input();
-  void route_input();
+  void route_window_input();
+  // The device's packets since the last frame; called just before the 3D view is drawn.
+  void route_device_input();
   // The device's held values act for the time since the last packet or frame (an advance event).
   void advance_held_motion();
   bool holding_motion() const;
