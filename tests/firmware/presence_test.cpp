@@ -242,8 +242,8 @@ TEST_P(SilentWhileMovingTest, IsZeroedAfterThreeDataPeriodsAndGoneAfterThreeSeco
       match = sent[i + j].byte == static_cast<std::uint8_t>(probe[j]);
     if (match) probed_at = sent[i].at;
   }
-  const Cycles probe_due = last_packet + milliseconds(SerialLink::kGoneAfterMs) +
-                           milliseconds(kSpaceballSettleMs);
+  const Cycles probe_due =
+      last_packet + milliseconds(SerialLink::kGoneAfterMs) + milliseconds(kSpaceballSettleMs);
   ASSERT_NE(probed_at, 0u) << "never probed again after the unplug";
   EXPECT_GE(probed_at + milliseconds(1), probe_due) << "probed at " << at_ms(probed_at);
   EXPECT_LE(probed_at, probe_due + milliseconds(10)) << "probed at " << at_ms(probed_at);
