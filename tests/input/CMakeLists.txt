@@ -19,14 +19,18 @@ if(BALLMOUSE_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
 endif()
 set(pty_tests serial_port_libserialport_test)
 
-# These run against the real bridge firmware through the test-only hidapi, so they exist only
-# where the firmware is built.
+# These run against the real bridge firmware through the test-only hidapi. Without the firmware
+# each is still registered, as a test that fails and says why.
 set(firmware_tests hid_source_bridge_test)
 
 file(GLOB input_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 foreach(source IN LISTS input_test_sources)
   get_filename_component(name ${source} NAME_WE)
   if(name IN_LIST firmware_tests AND NOT TARGET ballmouse_sim_hidapi)
+    add_test(NAME input.${name}
+             COMMAND sh -c "echo '${name} needs the bridge firmware and simavr: configure with \
+BALLMOUSE_FIRMWARE=ON (scripts/setup.sh installs gcc-avr)' >&2; exit 1")
+    set_tests_properties(input.${name} PROPERTIES LABELS input)
     continue()
   endif()
   add_executable(${name} ${source})
