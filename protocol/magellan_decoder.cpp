@@ -210,7 +210,8 @@ void MagellanDecoder::decode_version(EventBuffer& out) {
     }
   }
   device_.model = model;
-  char firmware[kFirmwareSize];
+  // Zeroed: all of it is copied, the bytes after the NUL too.
+  char firmware[kFirmwareSize] = {};
   if (find_firmware(text, text_length, firmware)) {
     for (uint8_t i = 0; i < sizeof firmware; ++i)
       device_.firmware[i] = firmware[i];

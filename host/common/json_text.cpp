@@ -1,6 +1,7 @@
 #include "json_text.h"
 
 #include <algorithm>
+#include <type_traits>
 
 namespace ballmouse {
 
@@ -30,7 +31,35 @@ std::string reason_of(const nlohmann::json::parse_error& error) {
   return tagged ? what.substr(colon + 2) : what;
 }
 
+// nlohmann's own tree builder, but its faults all become parse errors at the byte the parser
+// reached (for an overflow, just past the number).
+class PlacedFaults : public nlohmann::detail::json_sax_dom_parser<nlohmann::json> {
+ public:
+  explicit PlacedFaults(nlohmann::json& result) : json_sax_dom_parser(result, true) {}
+
+  template <typename Exception>
+  bool parse_error(std::size_t position, const std::string&, const Exception& error) {
+    if constexpr (std::is_same_v<Exception, nlohmann::json::parse_error>) {
+      throw error;
+    } else {
+      const std::string what = error.what();
+      const std::size_t tag_end = what.find("] ");
+      throw nlohmann::json::parse_error::create(
+          error.id, position, tag_end == std::string::npos ? what : what.substr(tag_end + 2),
+          nullptr);
+    }
+  }
+};
+
 }  // namespace
+
+nlohmann::json parse_json(std::string_view text, bool ignore_comments) {
+  nlohmann::json result;
+  PlacedFaults builder(result);
+  nlohmann::json::sax_parse(text, &builder, nlohmann::json::input_format_t::json, true,
+                            ignore_comments);
+  return result;
+}
 
 std::string to_json_line(const nlohmann::ordered_json& value) {
   return escape_delete(value.dump(-1, ' ', true, nlohmann::json::error_handler_t::replace));

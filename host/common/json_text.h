@@ -16,6 +16,11 @@ namespace ballmouse {
 std::string to_json_line(const nlohmann::ordered_json& value);
 std::string to_json_line(const nlohmann::json& value);
 
+/// nlohmann::json::parse of the whole text, except that every fault throws a parse_error that
+/// places it: a number too large for a double too, which nlohmann reports as an out_of_range
+/// error with no place.
+nlohmann::json parse_json(std::string_view text, bool ignore_comments = false);
+
 /// Where a syntax error lies in `text`, as "LINE:COL: reason" with LINE counted from
 /// `first_line` (for a line of a JSON-lines file, its number in the file); the reason without
 /// the library's exception tag.

@@ -29,14 +29,23 @@ std::array<std::int16_t, kAxisCount> wire_from_canonical(Family family,
   return raw;
 }
 
+// An integer from lo to hi; a JSON integer past INT64_MAX is unsigned and must not wrap.
+bool is_integer_in(const nlohmann::json& value, std::int64_t lo, std::int64_t hi) {
+  if (value.is_number_unsigned()) {
+    return value.get<std::uint64_t>() <= static_cast<std::uint64_t>(hi) &&
+           static_cast<std::int64_t>(value.get<std::uint64_t>()) >= lo;
+  }
+  return value.is_number_integer() && value.get<std::int64_t>() >= lo &&
+         value.get<std::int64_t>() <= hi;
+}
+
 std::array<int, kAxisCount> read_axes(const nlohmann::json& values, const char* key) {
   if (!values.is_array() || values.size() != kAxisCount) {
     throw std::invalid_argument(std::string("\"") + key + "\" must be an array of 6 integers");
   }
   std::array<int, kAxisCount> axes{};
   for (int i = 0; i < kAxisCount; ++i) {
-    if (!values[i].is_number_integer() || values[i].get<long>() < -32768 ||
-        values[i].get<long>() > 32767) {
+    if (!is_integer_in(values[i], -32768, 32767)) {
       throw std::invalid_argument(std::string("\"") + key +
                                   "\" values must be integers in -32768..32767");
     }
@@ -57,8 +66,11 @@ ScriptStep read_step(const nlohmann::json& line, Family family) {
   if (!line.is_object()) throw std::invalid_argument("each line must be a JSON object");
   ScriptStep step;
   const auto t = line.find("t");
-  if (t == line.end() || !t->is_number() || t->get<double>() < 0) {
-    throw std::invalid_argument("\"t\" (seconds, not negative) is required");
+  // The latest time that still fits Micros, with room to spare.
+  constexpr double kLatestSeconds = 1e12;
+  if (t == line.end() || !t->is_number() || t->get<double>() < 0 ||
+      t->get<double>() > kLatestSeconds) {
+    throw std::invalid_argument("\"t\" (seconds, not negative, at most 1e12) is required");
   }
   step.at = static_cast<Micros>(std::llround(t->get<double>() * kSecond));
   if (line.contains("raw") && line.contains("axes")) {
@@ -74,7 +86,7 @@ ScriptStep read_step(const nlohmann::json& line, Family family) {
   }
   if (line.contains("buttons")) {
     const auto& buttons = line["buttons"];
-    if (!buttons.is_number_integer() || buttons.get<long>() < 0 || buttons.get<long>() > 0xFFFF) {
+    if (!is_integer_in(buttons, 0, 0xFFFF)) {
       throw std::invalid_argument("\"buttons\" must be an integer mask in 0..65535");
     }
     step.buttons = buttons.get<std::uint16_t>();
@@ -98,7 +110,7 @@ std::vector<ScriptStep> parse_script(std::istream& input, Family family) {
     if (text.find_first_not_of(" \t\r") == std::string::npos) continue;
     nlohmann::json line;
     try {
-      line = nlohmann::json::parse(text);
+      line = parse_json(text);
     } catch (const nlohmann::json::parse_error& error) {
       throw ScriptError(describe_json_syntax_error(error, text, number));
     }

@@ -170,7 +170,7 @@ InputMapping load_mapping(const std::filesystem::path& path) {
   const std::string text(std::istreambuf_iterator<char>(file), {});
   nlohmann::json json;
   try {
-    json = nlohmann::json::parse(text, nullptr, true, /*ignore_comments=*/true);
+    json = parse_json(text, /*ignore_comments=*/true);
   } catch (const nlohmann::json::parse_error& error) {
     throw MappingError(path.string() + ":" + describe_json_syntax_error(error, text));
   }

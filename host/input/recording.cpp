@@ -144,7 +144,7 @@ std::vector<RecordedEvent> read_recording(std::istream& in) {
     if (text.find_first_not_of(" \t\r") == std::string::npos) continue;
     nlohmann::json line;
     try {
-      line = nlohmann::json::parse(text);
+      line = parse_json(text);
     } catch (const nlohmann::json::parse_error& error) {
       throw RecordingError(describe_json_syntax_error(error, text, number));
     }

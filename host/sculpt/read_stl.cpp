@@ -45,7 +45,9 @@ std::string read_ascii(std::string_view text, MeshArrays& arrays,
   TextScanner scanner(text);
   std::string_view line;
   VertexWelder welder(arrays.points, text.size() / 400 + 3);
-  std::vector<uint32_t> loop;
+  // Welded only once the loop proves a triangle: a skipped loop leaves no vertex behind, which
+  // STL could not write back.
+  std::vector<Point> loop;
   bool in_loop = false;
   size_t skipped_loops = 0;
   while (scanner.next_line(line)) {
@@ -66,14 +68,17 @@ std::string read_ascii(std::string_view text, MeshArrays& arrays,
           return scanner.error("a vertex needs three finite numbers: '" + std::string(line) + "'");
         coordinate = *value;
       }
-      loop.push_back(welder.vertex_at(Point(xyz[0], xyz[1], xyz[2])));
+      loop.emplace_back(xyz[0], xyz[1], xyz[2]);
     } else if (*keyword == "endloop") {
       if (!in_loop) return scanner.error("'endloop' without 'outer loop'");
       in_loop = false;
-      if (loop.size() == 3)
-        arrays.add_face(loop.data(), loop.size());
-      else
+      if (loop.size() == 3) {
+        const uint32_t corners[3] = {welder.vertex_at(loop[0]), welder.vertex_at(loop[1]),
+                                     welder.vertex_at(loop[2])};
+        arrays.add_face(corners, 3);
+      } else {
         ++skipped_loops;
+      }
     } else if (*keyword != "solid" && *keyword != "facet" && *keyword != "endfacet" &&
                *keyword != "endsolid") {
       return scanner.error("unexpected '" + std::string(*keyword) + "' in an ASCII STL file");

@@ -36,7 +36,7 @@ bool TextScanner::next_line(std::string_view& line) {
   if (end == std::string_view::npos) end = text_.size();
   line = text_.substr(position_, end - position_);
   if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-  position_ = end + 1;
+  position_ = end == text_.size() ? end : end + 1;  // never past the end: a body starts here
   ++line_number_;
   return true;
 }

@@ -58,6 +58,26 @@ TEST(Script, ErrorsNameTheLineAndTheProblem) {
   EXPECT_NE(error_of("{\"t\":-1,\"buttons\":0}").find("not negative"), std::string::npos);
 }
 
+// Found writing fuzz_emulator_script, whose per-line check traps on both: 2^64 - 1 read as a
+// long was -1, and a time past what Micros holds came out negative.
+TEST(Script, RefusesIntegersPastSixtyFourBitsAndTimesPastMicros) {
+  EXPECT_NE(error_of("{\"t\":1,\"raw\":[18446744073709551615,0,0,0,0,0]}").find("-32768..32767"),
+            std::string::npos);
+  EXPECT_NE(error_of("{\"t\":1,\"axes\":[0,0,0,0,0,9223372036854775808]}").find("-32768..32767"),
+            std::string::npos);
+  EXPECT_NE(error_of("{\"t\":1,\"buttons\":18446744073709551615}").find("0..65535"),
+            std::string::npos);
+  EXPECT_NE(error_of("{\"t\":1e300,\"buttons\":0}").find("at most 1e12"), std::string::npos);
+  EXPECT_EQ(parse("{\"t\":1e12,\"buttons\":0}")[0].at, 1000000000000 * kSecond);
+}
+
+// Found by fuzz_emulator_script: a number too large for a double escaped as nlohmann's
+// out_of_range and ended the program.
+TEST(Script, ANumberTooLargeNamesItsLine) {
+  EXPECT_EQ(error_of("{\"t\":0,\"buttons\":1}\n{\"t\":2.5e32768,\"buttons\":0}\n"),
+            "2:15: number overflow parsing '2.5e32768'");
+}
+
 TEST(Generator, TourMovesEveryAxisBothWaysAndRestsAtZero) {
   std::array<bool, 6> positive{}, negative{};
   bool buttons_pressed = false;

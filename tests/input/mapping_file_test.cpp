@@ -205,6 +205,19 @@ TEST(MappingFile, BadFileErrorsNameThePathAndTheKey) {
   EXPECT_THROW(load_mapping(scratch("absent.json")), MappingError);
 }
 
+// A number too large for a double was nlohmann's out_of_range, which nobody caught: the program
+// ended on std::terminate (found by fuzz_emulator_script in the same parsing code).
+TEST(MappingFile, ANumberTooLargeIsASyntaxErrorWithItsPlace) {
+  const fs::path path = scratch("huge.json");
+  std::ofstream(path) << "{\n  \"smoothing\": 1e999\n}\n";
+  try {
+    load_mapping(path);
+    ADD_FAILURE() << "accepted";
+  } catch (const MappingError& error) {
+    EXPECT_EQ(std::string(error.what()), path.string() + ":2:21: number overflow parsing '1e999'");
+  }
+}
+
 TEST(MappingFile, SavedWhenAskedAndReadBackTheSame) {
   const fs::path path = scratch("saved") / "nested" / "input.json";
   InputMapping mapping;

@@ -251,6 +251,41 @@ TEST(MeshFiles, BinaryStlWhoseHeaderBeginsWithSolid) {
   EXPECT_EQ(arrays.face_count(), 2u);
 }
 
+// Found by fuzz_read_stl: the corners of a facet skipped for its corner count stayed behind as
+// vertices of no triangle, which no STL file can hold.
+TEST(MeshFiles, AnAsciiStlFacetSkippedLeavesNoVertexBehind) {
+  const TempDir dir;
+  const std::string triangle = "  outer loop\n   vertex 0 0 0\n   vertex 1 0 0\n   vertex 1 1 0\n";
+  const std::string segment = "  outer loop\n   vertex 5 5 5\n   vertex 6 6 6\n";
+  Mesh mesh;
+  const LoadResult result = load_text(
+      dir, "s.stl", "solid s\n" + triangle + "  endloop\n" + segment + "  endloop\n", mesh);
+  ASSERT_TRUE(result.ok()) << result.error;
+  EXPECT_EQ(mesh.n_vertices(), 3u) << "the segment's corners are gone with it";
+  EXPECT_EQ(mesh.n_faces(), 1u);
+  EXPECT_EQ(result.notices, std::vector<std::string>{
+                                "skipped 1 STL facets that do not have exactly three vertices"});
+}
+
+// Found by fuzz_read_ply: with no line break after end_header the body began past the end of the
+// file, and the reader threw std::out_of_range.
+TEST(MeshFiles, PlyHeaderEndingTheFileWithoutALineBreak) {
+  const TempDir dir;
+  const std::string header =
+      "ply\nformat binary_little_endian 1.0\nelement vertex N\nproperty float x\n"
+      "property float y\nproperty float z\nend_header";
+  MeshArrays arrays;
+  std::string text = header;
+  text.replace(text.find('N'), 1, "1");
+  EXPECT_EQ(read_text(dir, "one.ply", text, arrays).error,
+            "'" + (dir / "one.ply").string() + "': the file ends inside vertex 0 of 1");
+  text = header;
+  text.replace(text.find('N'), 1, "0");
+  const LoadResult empty = read_text(dir, "none.ply", text, arrays);
+  EXPECT_TRUE(empty.ok()) << empty.error;
+  EXPECT_TRUE(arrays.points.empty());
+}
+
 TEST(MeshFiles, LoadComputesUnitNormals) {
   const TempDir dir;
   write_file(dir / "q.obj", encode_mesh(planar_quad(), MeshFormat::obj, false));

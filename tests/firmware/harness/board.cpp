@@ -66,10 +66,13 @@ Board::Board(const std::string& elf_path) {
     throw std::runtime_error("cannot read the firmware ELF " + elf_path +
                              " (build the `firmware` target first)");
   }
+  symbols_ = firmware.symbol;
+  symbol_count_ = firmware.symbolcount;
   avr_ = avr_make_mcu_by_name("atmega32u4");
   if (!avr_) {
     std::free(firmware.flash);
     std::free(firmware.eeprom);
+    free_symbols();
     throw std::runtime_error("this simavr has no atmega32u4 core");
   }
   {
@@ -106,6 +109,15 @@ void Board::release() {
   avr_terminate(avr_);
   // avr_terminate() frees what the core holds, not the core itself (avr_core_allocate).
   std::free(avr_);
+  free_symbols();
+}
+
+void Board::free_symbols() {
+  for (std::uint32_t i = 0; i < symbol_count_; ++i)
+    std::free(symbols_[i]);
+  std::free(symbols_);
+  symbols_ = nullptr;
+  symbol_count_ = 0;
 }
 
 // docs/testing.md §5.5: without these two the simulation sleeps in step with the wall clock.

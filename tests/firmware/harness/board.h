@@ -128,6 +128,7 @@ class Board {
   static void log_hook(avr_t* avr, int level, const char* format, va_list arguments);
 
   void release();
+  void free_symbols();
   void arm_dispatch();
   Cycles run_due_actions(Cycles when);
   void after_reset();
@@ -136,6 +137,10 @@ class Board {
   void fill_sram();
 
   avr_t* avr_ = nullptr;
+  // The ELF's symbols, as elf_read_firmware allocated them: the core's code-line table points
+  // into them, so they go with the core.
+  avr_symbol_t** symbols_ = nullptr;
+  std::uint32_t symbol_count_ = 0;
   void (*mcu_reset_)(avr_t*) = nullptr;
   std::vector<Scheduled> queue_;  // a heap on (at, sequence)
   std::uint64_t next_sequence_ = 0;

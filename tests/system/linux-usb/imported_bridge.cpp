@@ -182,9 +182,9 @@ void ImportedBridge::control(const SubmitCommand& command) {
   sim::ControlResult result;
   if (setup.request_type & sim::kDeviceToHost) {
     result = bridge_.usb().control_read(setup);
-    if (result.data.size() > static_cast<std::size_t>(std::max(command.buffer_length, 0))) {
-      result.data.resize(static_cast<std::size_t>(command.buffer_length));
-    }
+    // A negative buffer_length asks for nothing.
+    const auto room = static_cast<std::size_t>(std::max(command.buffer_length, 0));
+    if (result.data.size() > room) result.data.resize(room);
   } else {
     result = bridge_.usb().control_write(setup, command.data);
   }

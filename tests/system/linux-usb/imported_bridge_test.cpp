@@ -138,6 +138,17 @@ TEST_F(ImportedBridgeTest, TheLedReportArrivesAsSetReport) {
   EXPECT_EQ(reply_to(10)->data, led);
 }
 
+// Found by fuzz_usbip_server: a control read with a negative buffer_length was cut to that
+// length read as unsigned, and the server died on std::length_error.
+TEST_F(ImportedBridgeTest, AControlReadWithANegativeBufferLengthGetsNoData) {
+  import();
+  send(
+      submit(13, kDirectionIn, 0, 0xFFFFFFF0u, sim::get_descriptor(sim::kDeviceDescriptor, 0, 18)));
+  ASSERT_TRUE(reply_to(13));
+  EXPECT_EQ(reply_to(13)->status, kStatusOk);
+  EXPECT_TRUE(reply_to(13)->data.empty());
+}
+
 TEST_F(ImportedBridgeTest, AnUndeclaredEndpointStalls) {
   import();
   configure();
