@@ -27,6 +27,10 @@ if(BALLMOUSE_SANITIZE)
                       -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# Coverage for the fuzzers in every library they link (tests/fuzz).
+if(BALLMOUSE_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 # Programs land directly in build/ (tools, docs and checks rely on build/ballmouse).
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

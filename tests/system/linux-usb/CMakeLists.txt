@@ -26,7 +26,9 @@ gtest_discover_tests(imported_bridge_test TEST_PREFIX "linux-usb." DISCOVERY_TIM
 # The guest has no C library of its own: its small helpers are linked statically.
 foreach(helper IN ITEMS attach evdev_dump)
   add_executable(linux_usb_${helper} guest/${helper}.c)
-  target_link_options(linux_usb_${helper} PRIVATE -static)
+  # Run in the guest, not here: no sanitizer runtime links statically.
+  target_compile_options(linux_usb_${helper} PRIVATE -fno-sanitize=all)
+  target_link_options(linux_usb_${helper} PRIVATE -static -fno-sanitize=all)
   set_target_properties(linux_usb_${helper}
     PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/linux-usb-guest)
 endforeach()

@@ -1,0 +1,10 @@
+// libFuzzer target: the Wavefront OBJ reader over arbitrary bytes, with the round trip of
+// mesh_round_trip.h.
+#include "host/sculpt/read_obj.h"
+#include "mesh_round_trip.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  using namespace ballmouse::sculpt;
+  fuzz::check_reader(data, size, MeshFormat::obj, read_obj);
+  return 0;
+}
