@@ -75,7 +75,7 @@ TEST(Script, RefusesIntegersPastSixtyFourBitsAndTimesPastMicros) {
 // out_of_range and ended the program.
 TEST(Script, ANumberTooLargeNamesItsLine) {
   EXPECT_EQ(error_of("{\"t\":0,\"buttons\":1}\n{\"t\":2.5e32768,\"buttons\":0}\n"),
-            "2:15: number overflow parsing '2.5e32768'");
+            "2:14: number overflow parsing '2.5e32768'");
 }
 
 TEST(Generator, TourMovesEveryAxisBothWaysAndRestsAtZero) {

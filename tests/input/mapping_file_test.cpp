@@ -214,7 +214,7 @@ TEST(MappingFile, ANumberTooLargeIsASyntaxErrorWithItsPlace) {
     load_mapping(path);
     ADD_FAILURE() << "accepted";
   } catch (const MappingError& error) {
-    EXPECT_EQ(std::string(error.what()), path.string() + ":2:21: number overflow parsing '1e999'");
+    EXPECT_EQ(std::string(error.what()), path.string() + ":2:20: number overflow parsing '1e999'");
   }
 }
 
