@@ -32,6 +32,10 @@ if(BALLMOUSE_TSAN)
   add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
   add_link_options(-fsanitize=thread)
 endif()
+# Coverage for the fuzzers in every library they link (tests/fuzz).
+if(BALLMOUSE_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 # Programs land directly in build/ (tools, docs and checks rely on build/ballmouse).
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
