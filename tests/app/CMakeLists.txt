@@ -4,8 +4,8 @@
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 # Without it the configuration fails (scripts/setup.sh installs it): a test never vanishes.
 find_program(XVFB_RUN xvfb-run REQUIRED)
-set(window_tests replay_gui recovery view_settings settings panel_clicks redraw_after_input
-                 key_chords)
+set(window_tests replay_gui recovery recovery_faults view_settings settings panel_clicks
+                 redraw_after_input key_chords)
 
 foreach(name IN LISTS window_tests)
   add_test(NAME app.${name}
