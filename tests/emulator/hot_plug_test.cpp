@@ -25,6 +25,14 @@ constexpr int kSettleCycles = 1000;
 // worth times thousands.
 constexpr long kRssSlackKib = 512;
 
+// AddressSanitizer holds freed memory in quarantine, so there resident memory grows by design;
+// the default build judges it, and LeakSanitizer checks leaks at exit.
+#if defined(__has_feature)
+constexpr bool kFreedMemoryIsQuarantined = __has_feature(address_sanitizer);
+#else
+constexpr bool kFreedMemoryIsQuarantined = false;
+#endif
+
 int open_descriptors() {
   int count = 0;
   DIR* folder = ::opendir("/proc/self/fd");
@@ -77,7 +85,9 @@ TEST(HotPlug, TenThousandCyclesLeakNoDescriptorAndNoMemory) {
   std::printf("after %d cycles: %d descriptors (%d at cycle %d), %ld KiB resident (%ld)\n", kCycles,
               descriptors, settled_descriptors, kSettleCycles, kib, settled_kib);
   EXPECT_EQ(descriptors, settled_descriptors);
-  EXPECT_LE(kib, settled_kib + kRssSlackKib);
+  if (!kFreedMemoryIsQuarantined) {
+    EXPECT_LE(kib, settled_kib + kRssSlackKib);
+  }
   std::filesystem::remove_all(folder);
 }
 

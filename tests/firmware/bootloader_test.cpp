@@ -69,7 +69,9 @@ class BootloaderTest : public testing::TestWithParam<BoardCase> {
     bridge_.board().observe_writes(kWdtcsr, [this](const Board::RegisterWrite& write) {
       if (!(write.value & kWde) || !requested_) return;
       watchdog_armed_ = true;
-      key_when_armed_ = ram_word(bridge_.board().avr(), GetParam().address);
+      // Only Caterina's address is in RAM; the others are where flash jumps to.
+      if (GetParam().caterina)
+        key_when_armed_ = ram_word(bridge_.board().avr(), GetParam().address);
       attached_when_armed_ = bridge_.usb().attached();
     });
     bridge_.board().on_reset([this] { reset_after_request_ = requested_; });

@@ -106,7 +106,12 @@ check(longest_stall < LONGEST_STALL_S,
       f"the monitor left the pty full for {longest_stall:.2f} s: it did not keep up")
 check(written > 1_000_000 * args.seconds / 10, f"only {written} bytes went through")
 check(len(known) >= args.seconds - 2, f"memory was read only {len(known)} times: {samples}")
-check(known and max(known) <= known[0] + RSS_SLACK_KIB,
-      f"resident memory grew from {known[0] if known else '?'} KiB to "
-      f"{max(known) if known else '?'} KiB: {known}")
+# AddressSanitizer holds freed memory in quarantine, so there resident memory grows by design;
+# the default build checks it, and LeakSanitizer checks leaks at the monitor's exit.
+if b"__asan_init" in pathlib.Path(args.ballmouse).read_bytes():
+    print("resident memory not judged: the program is built with AddressSanitizer")
+else:
+    check(known and max(known) <= known[0] + RSS_SLACK_KIB,
+          f"resident memory grew from {known[0] if known else '?'} KiB to "
+          f"{max(known) if known else '?'} KiB: {known}")
 check.finish()
